@@ -1,0 +1,143 @@
+/* ----------------------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+------------------------------------------------------------------------- */
+
+#include "atom_vec_sphgran.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static constexpr int NTENSOR = 3;    // xx, yy, xy of a symmetric 2D tensor
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSPHGran::AtomVecSPHGran(LAMMPS *lmp) : AtomVec(lmp)
+{
+  molecular = Atom::ATOMIC;
+  mass_type = PER_ATOM;
+  forceclearflag = 1;
+
+  atom->molecule_flag = 1;
+  atom->rmass_flag = 1;
+  atom->rho_flag = 1;
+  atom->esph_flag = 1;
+  atom->vest_flag = 1;
+  atom->smd_stress_flag = 1;
+  atom->smd_data_9_flag = 1;
+
+  // clang-format off
+  fields_grow = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
+    "smd_data_9"};
+  fields_copy = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
+    "smd_data_9"};
+  fields_comm = {"rho", "vest"};
+  fields_comm_vel = {"rho", "vest"};
+  fields_reverse = {"desph"};
+  fields_border = {"molecule", "rmass", "rho", "vest"};
+  fields_border_vel = {"molecule", "rmass", "rho", "vest"};
+  fields_exchange = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
+    "smd_data_9"};
+  fields_restart = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
+    "smd_data_9"};
+  fields_create = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
+    "smd_data_9"};
+  fields_data_atom = {"id", "type", "molecule", "rmass", "rho", "x"};
+  fields_data_vel = {"id", "v"};
+  // clang-format on
+
+  atom->add_peratom_change_columns("smd_stress", NTENSOR);
+  atom->add_peratom_change_columns("smd_data_9", NTENSOR);
+
+  setup_fields();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSPHGran::init()
+{
+  AtomVec::init();
+  if (domain->dimension != 2)
+    error->all(FLERR,
+               "Atom style sphgran is two-dimensional: put 'dimension 2' before the box is created");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSPHGran::grow_pointers()
+{
+  rho = atom->rho;
+  drho = atom->drho;
+  esph = atom->esph;
+  desph = atom->desph;
+  v = atom->v;
+  vest = atom->vest;
+  deviatoric_stress = atom->smd_stress;
+  deviatoric_stress_rate = atom->smd_data_9;
+}
+
+/* ----------------------------------------------------------------------
+   clear the rates that pair styles accumulate, starting at atom N
+------------------------------------------------------------------------- */
+
+void AtomVecSPHGran::force_clear(int n, size_t nbytes)
+{
+  memset(&desph[n], 0, nbytes);
+}
+
+/* ----------------------------------------------------------------------
+   a new particle is unstressed; rho = 0 marks "not set yet": the pair style
+   puts such particles at the reference density of their material
+------------------------------------------------------------------------- */
+
+void AtomVecSPHGran::create_atom_post(int ilocal)
+{
+  rho[ilocal] = 0.0;
+  vest[ilocal][0] = vest[ilocal][1] = vest[ilocal][2] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSPHGran::data_atom_post(int ilocal)
+{
+  if (atom->rmass[ilocal] <= 0.0) error->one(FLERR, "Invalid mass in Atoms section of data file");
+  vest[ilocal][0] = v[ilocal][0];
+  vest[ilocal][1] = v[ilocal][1];
+  vest[ilocal][2] = v[ilocal][2];
+  desph[ilocal] = drho[ilocal] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   names for compute property/atom
+------------------------------------------------------------------------- */
+
+int AtomVecSPHGran::property_atom(const std::string &name)
+{
+  static const char *const names[] = {"rho", "drho", "esph", "desph", "sxx", "syy", "sxy"};
+  for (int i = 0; i < 7; ++i)
+    if (name == names[i]) return i;
+  return -1;
+}
+
+void AtomVecSPHGran::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+{
+  int *mask = atom->mask;
+  int nlocal = atom->nlocal;
+  for (int i = 0, n = 0; i < nlocal; i++, n += nvalues) {
+    if (!(mask[i] & groupbit)) {
+      buf[n] = 0.0;
+      continue;
+    }
+    switch (index) {
+      case 0: buf[n] = rho[i]; break;
+      case 1: buf[n] = drho[i]; break;
+      case 2: buf[n] = esph[i]; break;
+      case 3: buf[n] = desph[i]; break;
+      default: buf[n] = deviatoric_stress[i][index - 4]; break;
+    }
+  }
+}

@@ -1,0 +1,799 @@
+/* ----------------------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+   Equation numbers refer to Tayeb, Mao & Zhang, IMECE2016-67553.
+------------------------------------------------------------------------- */
+
+#include "pair_sphgran_elastic.h"
+
+#include "atom.h"
+#include "atom_vec_sphgran.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "potential_file_reader.h"
+#include "sphgran_elastic.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace SPHGRAN;
+
+namespace {
+// layout of the per-atom scratch arrays
+enum { DRHO = 0, GRAD_XX, GRAD_XY, GRAD_YX, GRAD_YY, CORR_XX, CORR_XY, CORR_YY, XSPH_X, XSPH_Y,
+       NGRADIENT };
+enum { SR_XX = 0, SR_YY, SR_XY, ART_XX, ART_YY, ART_XY, SOUND, DENSITY, NSTRESS };
+enum { STAGE_GRADIENTS, STAGE_STRESS };
+
+const char *const material_keys[] = {"rho0", "c", "S", "Gamma", "G", "E"};
+constexpr int NMATERIAL = 6;
+
+double *material_field(Material &m, int index)
+{
+  double *fields[] = {&m.rho0, &m.c0, &m.S, &m.Gamma, &m.G, &m.E};
+  return fields[index];
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
+    Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
+    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr),
+    comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0)
+{
+  restartinfo = 1;
+  single_enable = 0;
+  one_coeff = 0;
+  comm_forward = NSTRESS;
+  comm_reverse = NGRADIENT;
+
+  viscosity_flag = 1;
+  viscosity_alpha = viscosity_beta = 1.0;
+  artificial_stress_flag = 1;
+  artificial_stress_epsilon = 0.3;
+  artificial_stress_exponent = 4.0;
+  xsph_flag = 1;
+  xsph_epsilon = 0.5;
+  corrected_gradient_flag = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHGranElastic::~PairSPHGranElastic()
+{
+  memory->destroy(xsph_correction);
+  memory->destroy(gradient_sums);
+  memory->destroy(stress_terms);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(smoothing_length);
+    memory->destroy(spacing);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHGranElastic::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(smoothing_length, n + 1, n + 1, "pair:smoothing_length");
+  memory->create(spacing, n + 1, n + 1, "pair:spacing");
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) {
+      setflag[i][j] = 0;
+      smoothing_length[i][j] = spacing[i][j] = 0.0;
+    }
+  materials.assign(n + 1, Material());
+  eos.assign(n + 1, MieGrueneisen());
+  kernels.assign((n + 1) * (n + 1), CubicSpline2D());
+  inv_w_spacing.assign((n + 1) * (n + 1), 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sphgran/elastic keyword values ...
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    auto off = [&](int nvalues) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Pair style sphgran/elastic: keyword {} needs 'off' or {} value(s)", key,
+                   nvalues);
+      return strcmp(arg[iarg + 1], "off") == 0;
+    };
+    auto need = [&](int nvalues) {
+      if (iarg + nvalues >= narg)
+        error->all(FLERR, "Pair style sphgran/elastic: keyword {} needs {} value(s)", key, nvalues);
+    };
+    if (key == "viscosity") {
+      if (off(2)) {
+        viscosity_flag = 0;
+        iarg += 2;
+        continue;
+      }
+      need(2);
+      viscosity_flag = 1;
+      viscosity_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      viscosity_beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (viscosity_alpha < 0.0 || viscosity_beta < 0.0)
+        error->all(FLERR, "Pair style sphgran/elastic: viscosity alpha and beta must be >= 0");
+      iarg += 3;
+    } else if (key == "artificial_stress") {
+      if (off(2)) {
+        artificial_stress_flag = 0;
+        iarg += 2;
+        continue;
+      }
+      need(2);
+      artificial_stress_flag = 1;
+      artificial_stress_epsilon = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      artificial_stress_exponent = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (artificial_stress_epsilon <= 0.0 || artificial_stress_exponent <= 0.0)
+        error->all(FLERR,
+                   "Pair style sphgran/elastic: artificial_stress epsilon and n must be > 0 "
+                   "(use 'artificial_stress off' to switch it off)");
+      iarg += 3;
+    } else if (key == "xsph") {
+      if (off(1)) {
+        xsph_flag = 0;
+        iarg += 2;
+        continue;
+      }
+      need(1);
+      xsph_flag = 1;
+      xsph_epsilon = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (xsph_epsilon <= 0.0 || xsph_epsilon > 1.0)
+        error->all(FLERR,
+                   "Pair style sphgran/elastic: xsph epsilon must be in (0, 1] "
+                   "(use 'xsph off' to switch it off)");
+      iarg += 2;
+    } else if (key == "gradient") {
+      need(1);
+      if (strcmp(arg[iarg + 1], "corrected") == 0)
+        corrected_gradient_flag = 1;
+      else if (strcmp(arg[iarg + 1], "plain") == 0)
+        corrected_gradient_flag = 0;
+      else
+        error->all(FLERR, "Pair style sphgran/elastic: gradient must be 'corrected' or 'plain'");
+      iarg += 2;
+    } else {
+      error->all(FLERR,
+                 "Unknown pair style sphgran/elastic keyword: {} (expected viscosity, "
+                 "artificial_stress, xsph or gradient)",
+                 key);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J <material-file | inline> key value ...
+   keys: h dp (required), rho0 c S Gamma G E (required inline; override a file)
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::coeff(int narg, char **arg)
+{
+  if (narg < 3)
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: pair_coeff I J <material-file|inline> "
+               "h <value> dp <value> [rho0 c S Gamma G E <value>]");
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  Material material;
+  double h = 0.0, dp = 0.0;
+  parse_coeff_values(narg, 2, arg, material, h, dp);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = std::max(jlo, i); j <= jhi; j++) {
+      if (i != j) continue;
+      materials[i] = material;
+      eos[i] = MieGrueneisen(material);
+      smoothing_length[i][i] = h;
+      spacing[i][i] = dp;
+      setflag[i][i] = 1;
+      count++;
+    }
+  if (count == 0)
+    error->all(FLERR,
+               "Pair style sphgran/elastic sets a material per atom type: use pair_coeff I I "
+               "(or * *); pairs of two types mix h and dp arithmetically");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHGranElastic::parse_coeff_values(int narg, int iarg, char **arg, Material &material,
+                                            double &h, double &dp)
+{
+  bool have[NMATERIAL] = {false, false, false, false, false, false};
+  const std::string source = arg[iarg++];
+
+  if (source != "inline") {
+    if (comm->me == 0) {
+      try {
+        PotentialFileReader reader(lmp, source, "sphgran/elastic material");
+        char *line;
+        while ((line = reader.next_line(2))) {
+          ValueTokenizer values(line);
+          const std::string key = values.next_string();
+          const double value = values.next_double();
+          bool known = false;
+          for (int k = 0; k < NMATERIAL; k++)
+            if (key == material_keys[k]) {
+              *material_field(material, k) = value;
+              have[k] = known = true;
+            }
+          if (!known)
+            error->one(FLERR,
+                       "Unknown key {} in material file {} (expected rho0, c, S, Gamma, G, E)",
+                       key, source);
+        }
+      } catch (TokenizerException &e) {
+        error->one(FLERR, "Error reading material file {}: {}", source, e.what());
+      }
+    }
+    MPI_Bcast(&material, sizeof(Material), MPI_BYTE, 0, world);
+    MPI_Bcast(have, NMATERIAL * sizeof(bool), MPI_BYTE, 0, world);
+  }
+
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "Pair_coeff sphgran/elastic: key {} has no value", key);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    bool known = false;
+    if (key == "h") {
+      h = value;
+      known = true;
+    } else if (key == "dp") {
+      dp = value;
+      known = true;
+    }
+    for (int k = 0; k < NMATERIAL; k++)
+      if (key == material_keys[k]) {
+        *material_field(material, k) = value;
+        have[k] = known = true;
+      }
+    if (!known)
+      error->all(FLERR,
+                 "Unknown pair_coeff sphgran/elastic key {} (expected h, dp, rho0, c, S, Gamma, "
+                 "G, E)",
+                 key);
+    iarg += 2;
+  }
+
+  for (int k = 0; k < NMATERIAL; k++)
+    if (!have[k])
+      error->all(FLERR, "Pair_coeff sphgran/elastic: material value {} is missing (give it in "
+                        "the material file or as '{} <value>')",
+                 material_keys[k], material_keys[k]);
+  if (h <= 0.0 || dp <= 0.0)
+    error->all(FLERR, "Pair_coeff sphgran/elastic: smoothing length h and particle spacing dp "
+                      "must be given and > 0 (the paper uses h = 1.5 dp)");
+  if (material.rho0 <= 0.0 || material.c0 <= 0.0 || material.G < 0.0 || material.E <= 0.0 ||
+      material.Gamma < 0.0 || material.S < 1.0)
+    error->all(FLERR, "Pair_coeff sphgran/elastic: need rho0 > 0, c > 0, S >= 1, Gamma >= 0, "
+                      "G >= 0 and E > 0");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHGranElastic::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "Pair style sphgran/elastic is two-dimensional: use 'dimension 2'");
+  if (!dynamic_cast<AtomVecSPHGran *>(atom->avec))
+    error->all(FLERR, "Pair style sphgran/elastic requires atom_style sphgran");
+  if (modify->get_fix_by_style("^sphgran/integrate").empty())
+    error->all(FLERR,
+               "Pair style sphgran/elastic needs fix sphgran/integrate to move its particles "
+               "(it supplies the velocity estimate and the XSPH motion)");
+
+  // every particle must belong to a disk and have a mass
+  const int nlocal = atom->nlocal;
+  int bad_molecule = 0, bad_mass = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (atom->molecule[i] <= 0) bad_molecule++;
+    if (atom->rmass[i] <= 0.0) bad_mass++;
+  }
+  int all_bad[2], bad[2] = {bad_molecule, bad_mass};
+  MPI_Allreduce(bad, all_bad, 2, MPI_INT, MPI_SUM, world);
+  if (all_bad[0])
+    error->all(FLERR,
+               "Pair style sphgran/elastic: {} particles have no molecule ID (0); each disk is a "
+               "molecule: create disks with 'create_atoms ... mol' or set the IDs with 'set'",
+               all_bad[0]);
+  if (all_bad[1])
+    error->all(FLERR,
+               "Pair style sphgran/elastic: {} particles have zero mass; give the molecule "
+               "template a Masses section or use 'set ... mass'",
+               all_bad[1]);
+
+  // pass 1 takes the half-step velocities of ghosts
+  comm->ghost_velocity = 1;
+  set_reference_density();
+  neighbor->add_request(this);
+}
+
+/* ----------------------------------------------------------------------
+   particles created with rho = 0 start at their material's reference density
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::set_reference_density()
+{
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->rho[i] <= 0.0) atom->rho[i] = materials[atom->type[i]].rho0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHGranElastic::init_one(int i, int j)
+{
+  if (!setflag[i][i] || !setflag[j][j])
+    error->all(FLERR, "Pair style sphgran/elastic: no material for atom type {}; add pair_coeff "
+                      "{} {} <material> h <value> dp <value>",
+               setflag[i][i] ? j : i, setflag[i][i] ? j : i, setflag[i][i] ? j : i);
+  const double h = 0.5 * (smoothing_length[i][i] + smoothing_length[j][j]);
+  const double dp = 0.5 * (spacing[i][i] + spacing[j][j]);
+  smoothing_length[i][j] = smoothing_length[j][i] = h;
+  spacing[i][j] = spacing[j][i] = dp;
+
+  const int ntp1 = atom->ntypes + 1;
+  const CubicSpline2D kernel(h);
+  kernels[i * ntp1 + j] = kernels[j * ntp1 + i] = kernel;
+  inv_w_spacing[i * ntp1 + j] = inv_w_spacing[j * ntp1 + i] = 1.0 / kernel.value(dp);    // Eq. 17
+  return kernel.support();
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSPHGranElastic::min_smoothing_length() const
+{
+  double hmin = 0.0;
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (setflag[i][i] && (hmin == 0.0 || smoothing_length[i][i] < hmin)) hmin = smoothing_length[i][i];
+  return hmin;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHGranElastic::grow_scratch()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(gradient_sums);
+  memory->destroy(stress_terms);
+  memory->destroy(xsph_correction);
+  memory->create(gradient_sums, nmax * NGRADIENT, "sphgran/elastic:gradient_sums");
+  memory->create(stress_terms, nmax * NSTRESS, "sphgran/elastic:stress_terms");
+  memory->create(xsph_correction, nmax, 2, "sphgran/elastic:xsph_correction");
+}
+
+/* ----------------------------------------------------------------------
+   one SPH step: gradients (pass 1), per-particle constitutive update, forces
+   and energy (pass 2); the stress and energy rates go to the atom arrays
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_scratch();
+
+  compute_gradients();
+  if (force->newton_pair) {
+    comm_stage = STAGE_GRADIENTS;
+    comm->reverse_comm(this);
+  }
+  update_particles();
+  comm_stage = STAGE_STRESS;
+  comm->forward_comm(this);
+  compute_forces(eflag, vflag);
+
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   pass 1 over pairs of the same disk: continuity (Eq. 7), the velocity
+   gradient sums and their correction matrix, XSPH sums (Eq. 26)
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute_gradients()
+{
+  double **x = atom->x;
+  double **v = atom->v;
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const tagint *molecule = atom->molecule;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nclear = newton_pair ? nlocal + atom->nghost : nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  const double xsph_scale = xsph_flag ? xsph_epsilon : 0.0;
+
+  memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1];
+    const double vxi = v[i][0], vyi = v[i][1];
+    const double mi = rmass[i], rhoi = rho[i], vol_i = mi / rhoi;
+    const int itype = type[i];
+    const tagint moli = molecule[i];
+    double *si = gradient_sums + NGRADIENT * i;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] != moli) continue;
+      const int jtype = type[j];
+      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const double rsq = dx * dx + dy * dy;
+      if (rsq >= cutsq[itype][jtype]) continue;
+
+      double w, dw_over_r;
+      kernels[itype * ntp1 + jtype].evaluate(sqrt(rsq), w, dw_over_r);
+      const double gx = dw_over_r * dx, gy = dw_over_r * dy;    // grad_i W_ij
+      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1];
+      const double mj = rmass[j], rhoj = rho[j], vol_j = mj / rhoj;
+      const double v_dot_grad = dvx * gx + dvy * gy;
+
+      // (v_j - v_i) (x) grad_i W and (x_j - x_i) (x) grad_i W, the same for both sides
+      const double gxx = -dvx * gx, gxy = -dvx * gy, gyx = -dvy * gx, gyy = -dvy * gy;
+      const double cxx = -dx * gx, cxy = -dx * gy, cyy = -dy * gy;
+      const double xsph_w = xsph_scale * w / (0.5 * (rhoi + rhoj));
+
+      si[DRHO] += mj * v_dot_grad;
+      si[GRAD_XX] += vol_j * gxx;
+      si[GRAD_XY] += vol_j * gxy;
+      si[GRAD_YX] += vol_j * gyx;
+      si[GRAD_YY] += vol_j * gyy;
+      si[CORR_XX] += vol_j * cxx;
+      si[CORR_XY] += vol_j * cxy;
+      si[CORR_YY] += vol_j * cyy;
+      si[XSPH_X] -= mj * xsph_w * dvx;
+      si[XSPH_Y] -= mj * xsph_w * dvy;
+
+      if (newton_pair || j < nlocal) {
+        double *sj = gradient_sums + NGRADIENT * j;
+        sj[DRHO] += mi * v_dot_grad;
+        sj[GRAD_XX] += vol_i * gxx;
+        sj[GRAD_XY] += vol_i * gxy;
+        sj[GRAD_YX] += vol_i * gyx;
+        sj[GRAD_YY] += vol_i * gyy;
+        sj[CORR_XX] += vol_i * cxx;
+        sj[CORR_XY] += vol_i * cxy;
+        sj[CORR_YY] += vol_i * cyy;
+        sj[XSPH_X] += mi * xsph_w * dvx;
+        sj[XSPH_Y] += mi * xsph_w * dvy;
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   per particle: velocity gradient, Jaumann rate (Eq. 5-6), EOS (Eq. 27-32),
+   total stress (Eq. 4) and artificial stress (Eq. 18-25)
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::update_particles()
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const int *mask = atom->mask;
+  double *rho = atom->rho;
+  const double *esph = atom->esph;
+  double *drho = atom->drho;
+  double **stress = atom->smd_stress;
+  double **stress_rate = atom->smd_data_9;
+  double fastest = 0.0;
+
+  for (int i = 0; i < nlocal; i++) {
+    const double *si = gradient_sums + NGRADIENT * i;
+    double *ti = stress_terms + NSTRESS * i;
+    const Material &mat = materials[type[i]];
+
+    Tensor2 velocity_gradient;
+    velocity_gradient << si[GRAD_XX], si[GRAD_XY], si[GRAD_YX], si[GRAD_YY];
+    if (corrected_gradient_flag) {
+      // L = (sum V_j (v_j - v_i) (x) grad W) B^-1 is exact for linear velocity
+      // fields, so rigid rotation gives no strain rate even at the surface.
+      Tensor2 correction;
+      correction << si[CORR_XX], si[CORR_XY], si[CORR_XY], si[CORR_YY];
+      const double det = correction.determinant();
+      if (det > 1.0e-6) velocity_gradient = velocity_gradient * correction.inverse();
+    }
+
+    double *s = stress[i];
+    Tensor2 deviatoric;
+    deviatoric << s[AtomVecSPHGran::XX], s[AtomVecSPHGran::XY], s[AtomVecSPHGran::XY],
+        s[AtomVecSPHGran::YY];
+    const Tensor2 rate = jaumann_stress_rate(deviatoric, velocity_gradient, mat.G);
+    stress_rate[i][AtomVecSPHGran::XX] = rate(0, 0);
+    stress_rate[i][AtomVecSPHGran::YY] = rate(1, 1);
+    stress_rate[i][AtomVecSPHGran::XY] = rate(0, 1);
+    drho[i] = si[DRHO];
+    if (state_dt > 0.0 && (mask[i] & state_groupbit)) {
+      rho[i] += state_dt * si[DRHO];
+      s[AtomVecSPHGran::XX] += state_dt * rate(0, 0);
+      s[AtomVecSPHGran::YY] += state_dt * rate(1, 1);
+      s[AtomVecSPHGran::XY] += state_dt * rate(0, 1);
+      deviatoric << s[AtomVecSPHGran::XX], s[AtomVecSPHGran::XY], s[AtomVecSPHGran::XY],
+          s[AtomVecSPHGran::YY];
+    }
+    xsph_correction[i][0] = si[XSPH_X];
+    xsph_correction[i][1] = si[XSPH_Y];
+
+    const MieGrueneisen &state = eos[type[i]];
+    const double pressure = state.pressure(rho[i], esph[i]);
+    const double sound2 = state.sound_speed_squared(rho[i], esph[i]);
+    const Tensor2 sigma = total_stress(pressure, deviatoric(0, 0), deviatoric(1, 1), deviatoric(0, 1));
+    const double inv_rho2 = 1.0 / (rho[i] * rho[i]);
+    ti[SR_XX] = sigma(0, 0) * inv_rho2;
+    ti[SR_YY] = sigma(1, 1) * inv_rho2;
+    ti[SR_XY] = sigma(0, 1) * inv_rho2;
+    if (artificial_stress_flag) {
+      const Tensor2 r = artificial_stress(sigma, rho[i], artificial_stress_epsilon);
+      ti[ART_XX] = r(0, 0);
+      ti[ART_YY] = r(1, 1);
+      ti[ART_XY] = r(0, 1);
+    } else {
+      ti[ART_XX] = ti[ART_YY] = ti[ART_XY] = 0.0;
+    }
+    ti[SOUND] = sqrt(sound2);
+    ti[DENSITY] = rho[i];
+    fastest = std::max(fastest, signal_speed(sound2, mat.G, rho[i]));
+  }
+  max_signal_speed = fastest;
+}
+
+/* ----------------------------------------------------------------------
+   pass 2 over pairs of the same disk: momentum with artificial viscosity
+   and artificial stress (Eq. 16), energy (Eq. 15)
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute_forces(int eflag, int vflag)
+{
+  double **x = atom->x;
+  double **f = atom->f;
+  double **vest = atom->vest;
+  double *desph = atom->desph;
+  const double *rmass = atom->rmass;
+  const double *rho = atom->rho;
+  const int *type = atom->type;
+  const tagint *molecule = atom->molecule;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int ntp1 = atom->ntypes + 1;
+  const double n_exponent = artificial_stress_exponent;
+  const bool integer_exponent_4 = (n_exponent == 4.0);
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double xi = x[i][0], yi = x[i][1];
+    const double vxi = vest[i][0], vyi = vest[i][1];
+    const double mi = rmass[i];
+    const int itype = type[i];
+    const tagint moli = molecule[i];
+    const double *ti = stress_terms + NSTRESS * i;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    double fxi = 0.0, fyi = 0.0, dei = 0.0;
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] != moli) continue;
+      const int jtype = type[j];
+      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const double rsq = dx * dx + dy * dy;
+      if (rsq >= cutsq[itype][jtype]) continue;
+
+      const int pair_index = itype * ntp1 + jtype;
+      const CubicSpline2D &kernel = kernels[pair_index];
+      double w, dw_over_r;
+      kernel.evaluate(sqrt(rsq), w, dw_over_r);
+      const double gx = dw_over_r * dx, gy = dw_over_r * dy;
+      const double *tj = stress_terms + NSTRESS * j;
+      const double dvx = vxi - vest[j][0], dvy = vyi - vest[j][1];
+      const double mj = rmass[j];
+
+      // sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I   (Eq. 11)
+      double axx = ti[SR_XX] + tj[SR_XX];
+      double ayy = ti[SR_YY] + tj[SR_YY];
+      const double axy = ti[SR_XY] + tj[SR_XY];
+      if (viscosity_flag) {
+        const double pi_ij = artificial_viscosity(dvx * dx + dvy * dy, rsq, kernel.h,
+                                                  0.5 * (ti[SOUND] + tj[SOUND]),
+                                                  0.5 * (ti[DENSITY] + tj[DENSITY]), viscosity_alpha,
+                                                  viscosity_beta);
+        axx -= pi_ij;
+        ayy -= pi_ij;
+      }
+
+      // energy, Eq. 15: -1/2 m_j (A : (v_ij (x) grad_i W))
+      const double work = dvx * (axx * gx + axy * gy) + dvy * (axy * gx + ayy * gy);
+
+      // artificial stress (R_i + R_j) f_ij^n, Eq. 16-17
+      double bxx = axx, byy = ayy, bxy = axy;
+      if (artificial_stress_flag) {
+        const double fij = w * inv_w_spacing[pair_index];
+        double fn;
+        if (integer_exponent_4) {
+          const double f2 = fij * fij;
+          fn = f2 * f2;
+        } else {
+          fn = pow(fij, n_exponent);
+        }
+        bxx += (ti[ART_XX] + tj[ART_XX]) * fn;
+        byy += (ti[ART_YY] + tj[ART_YY]) * fn;
+        bxy += (ti[ART_XY] + tj[ART_XY]) * fn;
+      }
+
+      const double mm = mi * mj;
+      const double fx = mm * (bxx * gx + bxy * gy);
+      const double fy = mm * (bxy * gx + byy * gy);
+      fxi += fx;
+      fyi += fy;
+      dei -= 0.5 * mj * work;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        desph[j] -= 0.5 * mi * work;
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, dx, dy, 0.0);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    desph[i] += dei;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSPHGranElastic::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
+                                          int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const double *t = stress_terms + NSTRESS * list_[k];
+    for (int c = 0; c < NSTRESS; c++) buf[m++] = t[c];
+  }
+  return m;
+}
+
+void PairSPHGranElastic::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    double *t = stress_terms + NSTRESS * i;
+    for (int c = 0; c < NSTRESS; c++) t[c] = buf[m++];
+  }
+}
+
+int PairSPHGranElastic::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    const double *s = gradient_sums + NGRADIENT * i;
+    for (int c = 0; c < NGRADIENT; c++) buf[m++] = s[c];
+  }
+  return m;
+}
+
+void PairSPHGranElastic::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    double *s = gradient_sums + NGRADIENT * list_[k];
+    for (int c = 0; c < NGRADIENT; c++) s[c] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHGranElastic::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&setflag[i][i], sizeof(int), 1, fp);
+    if (!setflag[i][i]) continue;
+    fwrite(&materials[i], sizeof(Material), 1, fp);
+    fwrite(&smoothing_length[i][i], sizeof(double), 1, fp);
+    fwrite(&spacing[i][i], sizeof(double), 1, fp);
+  }
+}
+
+void PairSPHGranElastic::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) utils::sfread(FLERR, &setflag[i][i], sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&setflag[i][i], 1, MPI_INT, 0, world);
+    if (!setflag[i][i]) continue;
+    if (me == 0) {
+      utils::sfread(FLERR, &materials[i], sizeof(Material), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &smoothing_length[i][i], sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &spacing[i][i], sizeof(double), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(&materials[i], sizeof(Material), MPI_BYTE, 0, world);
+    MPI_Bcast(&smoothing_length[i][i], 1, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&spacing[i][i], 1, MPI_DOUBLE, 0, world);
+    eos[i] = MieGrueneisen(materials[i]);
+  }
+}
+
+void PairSPHGranElastic::write_restart_settings(FILE *fp)
+{
+  const int flags[4] = {viscosity_flag, artificial_stress_flag, xsph_flag, corrected_gradient_flag};
+  const double values[5] = {viscosity_alpha, viscosity_beta, artificial_stress_epsilon,
+                            artificial_stress_exponent, xsph_epsilon};
+  fwrite(flags, sizeof(int), 4, fp);
+  fwrite(values, sizeof(double), 5, fp);
+}
+
+void PairSPHGranElastic::read_restart_settings(FILE *fp)
+{
+  int flags[4];
+  double values[5];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
+  }
+  MPI_Bcast(flags, 4, MPI_INT, 0, world);
+  MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
+  viscosity_flag = flags[0];
+  artificial_stress_flag = flags[1];
+  xsph_flag = flags[2];
+  corrected_gradient_flag = flags[3];
+  viscosity_alpha = values[0];
+  viscosity_beta = values[1];
+  artificial_stress_epsilon = values[2];
+  artificial_stress_exponent = values[3];
+  xsph_epsilon = values[4];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairSPHGranElastic::extract(const char *name, int &dim)
+{
+  dim = 2;
+  if (strcmp(name, "smoothing_length") == 0) return (void *) smoothing_length;
+  if (strcmp(name, "spacing") == 0) return (void *) spacing;
+  return nullptr;
+}
+
+double PairSPHGranElastic::memory_usage()
+{
+  return (double) nmax * (NGRADIENT + NSTRESS + 2) * sizeof(double);
+}

@@ -1,0 +1,96 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sphgran/elastic,PairSPHGranElastic);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SPHGRAN_ELASTIC_H
+#define LMP_PAIR_SPHGRAN_ELASTIC_H
+
+#include "pair.h"
+#include "sphgran_kernel.h"
+#include "sphgran_material.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Elastic SPH inside each disk (Eq. 1-25 of IMECE2016-67553): continuity,
+// momentum with artificial viscosity and artificial stress, energy, and the
+// velocity gradient that drives the Jaumann stress rate. Particles of
+// different molecules (disks) never interact here.
+class PairSPHGranElastic : public Pair {
+ public:
+  PairSPHGranElastic(class LAMMPS *);
+  ~PairSPHGranElastic() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // For fix sphgran/integrate: per local atom, the XSPH velocity correction
+  // of Eq. 26 (x, y) that moves positions, and the largest signal speed of
+  // the last evaluation on this rank.
+  double **xsph_correction;
+  double max_signal_speed;
+  double min_smoothing_length() const;
+  // rho and s of the atoms in groupbit advance by dt in the next compute(),
+  // from the rates of its first pass; dt = 0 evaluates the state as it is.
+  void advance_state_in_next_compute(double dt, int groupbit)
+  {
+    state_dt = dt;
+    state_groupbit = groupbit;
+  }
+  const SPHGRAN::Material &material(int type) const { return materials[type]; }
+
+ protected:
+  // switches and constants of the settings line
+  int viscosity_flag, artificial_stress_flag, xsph_flag, corrected_gradient_flag;
+  double viscosity_alpha, viscosity_beta;
+  double artificial_stress_epsilon, artificial_stress_exponent;
+  double xsph_epsilon;
+
+  // per type: material and EOS; per type pair: kernel, spacing, 1 / W(dp, h)
+  std::vector<SPHGRAN::Material> materials;
+  std::vector<SPHGRAN::MieGrueneisen> eos;
+  double **smoothing_length, **spacing;
+  std::vector<SPHGRAN::CubicSpline2D> kernels;    // flattened (ntypes+1)^2
+  std::vector<double> inv_w_spacing;              // flattened (ntypes+1)^2
+
+  // per-atom scratch, grown with atom->nmax
+  int nmax;
+  double *gradient_sums;    // pass 1, NGRADIENT per atom, reverse-communicated
+  double *stress_terms;     // pass 2 inputs, NSTRESS per atom, forward-communicated
+  int comm_stage;
+  double state_dt;
+  int state_groupbit;
+
+  void allocate();
+  void grow_scratch();
+  void compute_gradients();
+  void update_particles();
+  void compute_forces(int, int);
+  void set_reference_density();
+  void parse_coeff_values(int, int, char **, SPHGRAN::Material &, double &, double &);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,81 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+   The local pieces of elastic SPH in Tayeb, Mao & Zhang, IMECE2016-67553:
+   the Jaumann stress rate (Eq. 5-6), Monaghan's artificial viscosity
+   (Eq. 12-13) and the Gray-Monaghan artificial stress (Eq. 17-25).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_SPHGRAN_ELASTIC_H
+#define LMP_SPHGRAN_ELASTIC_H
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace SPHGRAN {
+
+using Tensor2 = Eigen::Matrix2d;
+
+// Jaumann rate, Eq. 5-6: ds/dt = 2 G e' + W s - s W, where
+// W = (L - L^T)/2 is the rotation rate (Eq. 6), L = grad v (L_ab = dv_a/dx_b).
+// e' is the deviatoric strain rate of plane strain: the in-plane strain rate
+// minus a third of its trace, since e_zz = 0 (reading: the paper is silent).
+inline Tensor2 jaumann_stress_rate(const Tensor2 &deviatoric_stress, const Tensor2 &velocity_gradient,
+                                   double shear_modulus)
+{
+  const Tensor2 strain_rate = 0.5 * (velocity_gradient + velocity_gradient.transpose());
+  const Tensor2 rotation_rate = 0.5 * (velocity_gradient - velocity_gradient.transpose());
+  const Tensor2 deviatoric_strain_rate =
+      strain_rate - (strain_rate.trace() / 3.0) * Tensor2::Identity();
+  return 2.0 * shear_modulus * deviatoric_strain_rate + rotation_rate * deviatoric_stress -
+      deviatoric_stress * rotation_rate;
+}
+
+// Monaghan's artificial viscosity Pi_ij, Eq. 12-13, acting only on approach.
+// v_dot_x = (v_i - v_j).(x_i - x_j); the 0.01 h^2 keeps mu finite as r -> 0.
+inline double artificial_viscosity(double v_dot_x, double r_squared, double h, double mean_sound_speed,
+                                   double mean_density, double alpha, double beta)
+{
+  if (v_dot_x >= 0.0) return 0.0;
+  const double mu = h * v_dot_x / (r_squared + 0.01 * h * h);
+  return (-alpha * mean_sound_speed * mu + beta * mu * mu) / mean_density;
+}
+
+// Gray-Monaghan artificial stress R_i, Eq. 18-25: in the principal frame of
+// the total stress (angle theta of Eq. 21, principal values Eq. 24-25) each
+// tensile principal stress gives R' = -epsilon sigma' / rho^2 (Eq. 22-23);
+// R is R' rotated back to x, y (Eq. 18-20). Tension is positive.
+inline Tensor2 artificial_stress(const Tensor2 &stress, double density, double epsilon)
+{
+  const double theta = 0.5 * std::atan2(2.0 * stress(0, 1), stress(0, 0) - stress(1, 1));
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double cc = c * c, ss = s * s, sc = s * c;
+  const double principal_xx = cc * stress(0, 0) + 2.0 * sc * stress(0, 1) + ss * stress(1, 1);
+  const double principal_yy = ss * stress(0, 0) - 2.0 * sc * stress(0, 1) + cc * stress(1, 1);
+  const double scale = -epsilon / (density * density);
+  const double r_xx = principal_xx > 0.0 ? scale * principal_xx : 0.0;
+  const double r_yy = principal_yy > 0.0 ? scale * principal_yy : 0.0;
+  Tensor2 r;
+  r(0, 0) = r_xx * cc + r_yy * ss;
+  r(1, 1) = r_xx * ss + r_yy * cc;
+  r(0, 1) = r(1, 0) = (r_xx - r_yy) * sc;
+  return r;
+}
+
+// Total stress of Eq. 4, sigma = -p I + s, from the three stored deviatoric components.
+inline Tensor2 total_stress(double pressure, double s_xx, double s_yy, double s_xy)
+{
+  Tensor2 sigma;
+  sigma << s_xx - pressure, s_xy, s_xy, s_yy - pressure;
+  return sigma;
+}
+
+// The fastest signal the scheme carries: the plane-strain P wave of the EOS
+// bulk modulus (rho c^2) and the shear modulus, c_P^2 = c^2 + 4 G / (3 rho).
+inline double signal_speed(double bulk_sound_speed_squared, double shear_modulus, double density)
+{
+  return std::sqrt(bulk_sound_speed_squared + 4.0 * shear_modulus / (3.0 * density));
+}
+
+}    // namespace SPHGRAN
+
+#endif

@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Write a LAMMPS molecule template for one SPH disk of concentric rings.
+
+Ring k (k = 0..K) holds 6k particles (1 at the centre) at radius k*dp, so a
+disk has N = 1 + 3K(K+1) particles: 1, 7, 19, 37, 61, 91, 127, ...  The
+rings fill a disk of radius R = (K + 1/2) dp; every particle gets the same
+share of its area, V = pi R^2 / N, and mass m = rho0 V.  The paper's disk
+(IMECE2016-67553, Table 2) is K = 4 (61 particles) with R = 3.026 mm,
+so dp = 0.6724 mm and h = 1.5 dp = 1.0087 mm.
+
+Usage: make_disk.py --particles 61 --radius 3.026e-3 --rho0 11340 -o disk61.mol
+"""
+import argparse
+import math
+import sys
+
+
+def rings_for(particles):
+    k = 0
+    while 1 + 3 * k * (k + 1) < particles:
+        k += 1
+    if 1 + 3 * k * (k + 1) != particles:
+        raise ValueError(f"{particles} is not 1 + 3K(K+1) (1, 7, 19, 37, 61, 91, 127, ...)")
+    return k
+
+
+def disk(rings, radius):
+    """Particle positions of a disk of the given number of rings and radius."""
+    spacing = radius / (rings + 0.5)
+    points = [(0.0, 0.0)]
+    for k in range(1, rings + 1):
+        for j in range(6 * k):
+            angle = 2.0 * math.pi * j / (6 * k)
+            points.append((k * spacing * math.cos(angle), k * spacing * math.sin(angle)))
+    return spacing, points
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--particles", type=int, default=61, help="particles per disk (1 + 3K(K+1))")
+    parser.add_argument("--radius", type=float, default=3.026e-3, help="disk radius (m)")
+    parser.add_argument("--rho0", type=float, default=11340.0, help="reference density (kg/m^3)")
+    parser.add_argument("--thickness", type=float, default=1.0,
+                        help="out-of-plane thickness (m); 2D LAMMPS masses are per this thickness")
+    parser.add_argument("--type", type=int, default=1, help="atom type of the particles")
+    parser.add_argument("-o", "--output", required=True, help="molecule file to write")
+    args = parser.parse_args(argv)
+
+    try:
+        rings = rings_for(args.particles)
+    except ValueError as err:
+        print(f"make_disk.py: {err}", file=sys.stderr)
+        return 2
+    spacing, points = disk(rings, args.radius)
+    n = len(points)
+    mass = args.rho0 * math.pi * args.radius**2 * args.thickness / n
+    h = 1.5 * spacing
+    with open(args.output, "w") as out:
+        out.write(f"# SPH disk: {n} particles in {rings + 1} rings, radius {args.radius:.6g} m, "
+                  f"dp {spacing:.6g} m, h = 1.5 dp = {h:.6g} m, rho0 {args.rho0:g} kg/m^3 "
+                  f"(tools/make_disk.py)\n\n")
+        out.write(f"{n} atoms\n")
+        out.write(f"{mass * n:.10g} mass\n\n")
+        out.write("Coords\n\n")
+        for i, (x, y) in enumerate(points, 1):
+            out.write(f"{i} {x:.12g} {y:.12g} 0\n")
+        out.write("\nTypes\n\n")
+        for i in range(1, n + 1):
+            out.write(f"{i} {args.type}\n")
+        out.write("\nMasses\n\n")
+        for i in range(1, n + 1):
+            out.write(f"{i} {mass:.12g}\n")
+    print(f"wrote {args.output}: {n} particles, dp = {spacing:.6g} m, h = {h:.6g} m, "
+          f"particle mass = {mass:.6g} kg (per {args.thickness:g} m thickness)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

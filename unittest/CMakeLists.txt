@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+
+# pure physics: no LAMMPS instance
+add_executable(test_physics test_physics.cpp)
+target_include_directories(test_physics PRIVATE ${SPHGRAN_DIR})
+target_link_libraries(test_physics PRIVATE GTest::gtest_main Eigen3::Eigen)
+add_test(NAME physics COMMAND test_physics)
+
+# tests that drive LAMMPS through its C++ API
+function(sphgran_lammps_test name)
+  add_executable(${name} ${ARGN} test_main.cpp)
+  target_include_directories(${name} PRIVATE ${SPHGRAN_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SPHGRAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE lammps GTest::gtest MPI::MPI_CXX)
+endfunction()
+
+sphgran_lammps_test(test_elastic test_elastic.cpp)
+add_test(NAME elastic COMMAND test_elastic)
+
+# the custom lmp lists and runs this package's styles
+add_test(NAME lmp_lists_styles
+         COMMAND sh -c "$<TARGET_FILE:lmp> -h | grep -q 'sphgran/elastic' && $<TARGET_FILE:lmp> -h | grep -q 'sphgran/integrate'")
+
+sphgran_lammps_test(test_parallel test_parallel.cpp)
+add_test(NAME parallel_2_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_parallel>)
+set_tests_properties(parallel_2_ranks PROPERTIES
+                     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_test(NAME restart_1_rank COMMAND test_parallel --gtest_filter=Restart.*)
+
+sphgran_lammps_test(test_errors test_errors.cpp)
+add_test(NAME bad_input COMMAND test_errors)

@@ -1,0 +1,151 @@
+// Elastic SPH bodies against known solutions (issue: elastic SPH disks).
+#include "sphgran_test.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace sphgran_test;
+
+namespace {
+
+constexpr double RADIUS = 3.026e-3;
+constexpr double RHO0 = 11340.0;
+// the plane-strain P-wave speed of lead in this scheme: c^2 + 4 G / (3 rho0)
+const double P_WAVE_SPEED = std::sqrt(1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * RHO0));
+
+struct Momenta {
+  double px, py, lz;
+};
+
+Momenta momenta(Lammps &lmp)
+{
+  const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+  const auto vx = lmp.gather(Lammps::VX), vy = lmp.gather(Lammps::VY);
+  const auto mass = lmp.gather(Lammps::MASS);
+  Momenta m{0.0, 0.0, 0.0};
+  for (size_t i = 0; i < x.size(); i++) {
+    m.px += mass[i] * vx[i];
+    m.py += mass[i] * vy[i];
+    m.lz += mass[i] * (x[i] * vy[i] - y[i] * vx[i]);
+  }
+  return m;
+}
+
+double max_abs(const std::vector<double> &a)
+{
+  double m = 0.0;
+  for (double v : a) m = std::max(m, std::fabs(v));
+  return m;
+}
+
+}    // namespace
+
+// A free disk in rigid translation and spin: momenta are conserved, and the
+// stress stays at the level of the centripetal load rho (omega R)^2 R / R.
+TEST(ElasticDisk, RigidTranslationAndRotationStayUnstressed)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, ""));
+  const double rim_speed = 0.5, omega = rim_speed / RADIUS;
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
+            "variable vx atom 0.5-" + std::to_string(omega) + "*y",
+            "variable vy atom -0.3+" + std::to_string(omega) + "*x",
+            "velocity all set v_vx v_vy NULL"});
+  lmp.cmd("run 0");
+  const Momenta before = momenta(lmp);
+  lmp.cmd("run 400");    // 4e-5 s: 1.5 turns... of the breathing mode, 1/50 of a turn
+  const Momenta after = momenta(lmp);
+
+  EXPECT_NEAR(after.px, before.px, 1e-13 * std::fabs(before.px));
+  EXPECT_NEAR(after.py, before.py, 1e-13 * std::fabs(before.py));
+  EXPECT_NEAR(after.lz, before.lz, 1e-6 * std::fabs(before.lz));
+
+  // the centripetal stress scale of a spinning disk
+  const double centripetal = RHO0 * rim_speed * rim_speed;
+  const double s_max = std::max({max_abs(lmp.gather(Lammps::SXX)), max_abs(lmp.gather(Lammps::SYY)),
+                                 max_abs(lmp.gather(Lammps::SXY))});
+  EXPECT_LT(s_max, 10.0 * centripetal);
+  const auto rho = lmp.gather(Lammps::RHO);
+  for (double r : rho) EXPECT_NEAR(r, RHO0, 1e-5 * RHO0);
+  ::testing::Test::RecordProperty("max_deviatoric_stress_Pa", as_text(s_max));
+}
+
+// Without the gradient correction the surface particles of a spinning disk
+// see a spurious shear rate: this is why 'gradient corrected' is the default.
+TEST(ElasticDisk, PlainGradientStressesASpinningDisk)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, "gradient plain"));
+  const double rim_speed = 0.5, omega = rim_speed / RADIUS;
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
+            "variable vx atom -" + std::to_string(omega) + "*y",
+            "variable vy atom " + std::to_string(omega) + "*x", "velocity all set v_vx v_vy NULL",
+            "run 400"});
+  const double centripetal = RHO0 * rim_speed * rim_speed;
+  EXPECT_GT(max_abs(lmp.gather(Lammps::SXY)), 100.0 * centripetal);
+}
+
+// A disk set vibrating (breathing plus an elliptic mode), with artificial
+// viscosity off, keeps kinetic plus internal energy within 1% over 5 periods.
+TEST(ElasticDisk, VibratingDiskConservesEnergy)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, "viscosity off artificial_stress off xsph off"));
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
+            "variable vx atom 1.5*x/" + std::to_string(RADIUS),
+            "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
+            "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
+            "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie", "thermo_style custom step v_etot",
+            "run 0"});
+  const double e0 = lmp.equal("v_etot");
+  double worst = 0.0;
+  // the breathing period of this disk is about 64 steps of 1e-7 s
+  for (int k = 0; k < 40; k++) {
+    lmp.cmd("run 8 pre no post no");
+    worst = std::max(worst, std::fabs(lmp.equal("v_etot") - e0) / e0);
+  }
+  EXPECT_LT(worst, 0.01);
+  ::testing::Test::RecordProperty("energy_relative_deviation", as_text(worst));
+}
+
+// A standing compressive wave in a body periodic in x and y (uniaxial strain)
+// oscillates at c_P k; its period gives the signal speed within 3%.
+TEST(ElasticBody, PWaveSpeedInAPeriodicStrip)
+{
+  const double dp = 5.0e-4, length = 40 * dp;
+  Lammps lmp;
+  lmp.cmds({"units si", "dimension 2", "boundary p p p", "atom_style sphgran",
+            "lattice sq " + std::to_string(dp),
+            "region box block 0 " + std::to_string(length) + " 0 " + std::to_string(6 * dp) +
+                " -2.5e-4 2.5e-4 units box",
+            "create_box 1 box", "create_atoms 1 box", "set group all mol 1",
+            "set group all mass " + std::to_string(RHO0 * dp * dp),
+            "pair_style sphgran/elastic viscosity off artificial_stress off xsph off",
+            "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
+                std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
+            "neighbor " + std::to_string(0.3 * dp) + " bin", "timestep 2e-8",
+            "fix int all sphgran/integrate",
+            "variable vx atom 0.1*sin(2*PI*x/" + std::to_string(length) + ")",
+            "velocity all set v_vx 0 NULL", "compute ke all ke", "thermo_style custom step c_ke",
+            "run 0"});
+  // kinetic energy ~ cos^2(omega t): its minima are half a period apart
+  const double period_estimate = length / P_WAVE_SPEED;
+  const int steps = static_cast<int>(1.2 * period_estimate / 2e-8);
+  std::vector<double> ke;
+  for (int k = 0; k < steps; k++) {
+    lmp.cmd("run 1 pre no post no");
+    ke.push_back(lmp.equal("c_ke"));
+  }
+  std::vector<double> minima;    // times of the minima, by parabolic interpolation
+  for (size_t k = 1; k + 1 < ke.size(); k++)
+    if (ke[k] < ke[k - 1] && ke[k] <= ke[k + 1]) {
+      const double denom = ke[k - 1] - 2 * ke[k] + ke[k + 1];
+      const double shift = denom > 0 ? 0.5 * (ke[k - 1] - ke[k + 1]) / denom : 0.0;
+      minima.push_back((k + 1 + shift) * 2e-8);
+    }
+  ASSERT_GE(minima.size(), 2u);
+  const double period = 2.0 * (minima[1] - minima[0]);
+  const double speed = length / period;
+  EXPECT_NEAR(speed, P_WAVE_SPEED, 0.03 * P_WAVE_SPEED);
+  ::testing::Test::RecordProperty("p_wave_speed", as_text(speed));
+}

@@ -1,0 +1,114 @@
+// Bad input gets a LAMMPS ERROR that says what is wrong and how to fix it.
+#include "sphgran_test.h"
+
+using namespace sphgran_test;
+
+namespace {
+
+const std::string lead = source_dir() + "/potentials/lead.sphgran";
+
+std::vector<std::string> box_only(const std::string &dimension = "2")
+{
+  return {"units si", "dimension " + dimension, "boundary f f p", "atom_style sphgran",
+          "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box"};
+}
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string> &b)
+{
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+std::vector<std::string> one_disk(const std::string &pair_options = "")
+{
+  auto scene = disk_scene(61, pair_options, 0.01);
+  scene.push_back("create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1");
+  return scene;
+}
+
+}    // namespace
+
+TEST(BadInput, PairStyleKeywords)
+{
+  const auto setup = box_only();
+  expect_error(setup, "pair_style sphgran/elastic frobnicate 1", "Unknown pair style sphgran/elastic keyword: frobnicate");
+  expect_error(setup, "pair_style sphgran/elastic viscosity 1", "keyword viscosity needs 2 value");
+  expect_error(setup, "pair_style sphgran/elastic viscosity -1 1", "alpha and beta must be >= 0");
+  expect_error(setup, "pair_style sphgran/elastic artificial_stress 0 4", "epsilon and n must be > 0");
+  expect_error(setup, "pair_style sphgran/elastic xsph 2", "xsph epsilon must be in \\(0, 1\\]");
+  expect_error(setup, "pair_style sphgran/elastic gradient sideways", "gradient must be 'corrected' or 'plain'");
+  expect_error(setup, "pair_style sphgran/elastic viscosity one 1", "Expected floating point");
+}
+
+TEST(BadInput, PairCoeff)
+{
+  const auto setup = with(box_only(), {"pair_style sphgran/elastic"});
+  expect_error(setup, "pair_coeff 1 1", "Incorrect args for pair coefficients");
+  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3", "h and particle spacing dp");
+  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp", "key dp has no value");
+  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4 colour 3", "Unknown pair_coeff sphgran/elastic key colour");
+  expect_error(setup, "pair_coeff 1 1 /no/such/lead.sphgran h 1e-3 dp 6e-4", "[Cc]annot open");
+  expect_error(setup, "pair_coeff 1 1 inline rho0 11340 c 1190 h 1e-3 dp 6e-4", "material value S is missing");
+  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4 rho0 -1", "need rho0 > 0");
+  expect_error(setup, "pair_coeff 2 2 " + lead + " h 1e-3 dp 6e-4", "Numeric index 2 is out of bounds");
+}
+
+TEST(BadInput, OnlyTwoDimensions)
+{
+  auto scene = one_disk();
+  scene[1] = "dimension 3";
+  scene[2] = "boundary f f f";
+  scene.push_back("fix int all sphgran/integrate");
+  expect_error(scene, "run 0", "two-dimensional");
+}
+
+TEST(BadInput, StylesUsedTogetherWrongly)
+{
+  expect_error(one_disk(), "run 0", "needs fix sphgran/integrate");
+  auto scene = one_disk();
+  scene.push_back("pair_style zero 1e-3");
+  scene.push_back("pair_coeff * *");
+  scene.push_back("fix int all sphgran/integrate");
+  expect_error(scene, "run 0", "requires pair_style sphgran/elastic");
+  expect_error({"units si", "dimension 2", "atom_style atomic",
+                "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box",
+                "pair_style sphgran/elastic",
+                "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4", "create_atoms 1 single 0 0 0",
+                "mass 1 1.0", "fix int all nve"},
+               "run 0", "requires atom_style sphgran");
+}
+
+TEST(BadInput, ParticlesWithoutADisk)
+{
+  auto scene = one_disk();
+  scene.push_back("set atom 5 mol 0");
+  scene.push_back("fix int all sphgran/integrate");
+  expect_error(scene, "run 0", "1 particles have no molecule ID");
+}
+
+TEST(BadInput, TimeStepAboveTheStableLimit)
+{
+  auto scene = one_disk();
+  scene.push_back("fix int all sphgran/integrate");
+  scene.push_back("timestep 1e-6");    // h / c_P = 7e-7 s
+  expect_error(scene, "run 10", "time step 1e-06 s is above the stable limit");
+}
+
+TEST(BadInput, RunawayStopsWithAMessage)
+{
+  // a disk imploding at 1 km/s compresses by half within a few steps
+  auto scene = one_disk();
+  scene.insert(scene.end(), {"fix int all sphgran/integrate check 1",
+                             "variable vx atom -1000*x/3.026e-3", "variable vy atom -1000*y/3.026e-3",
+                             "velocity all set v_vx v_vy NULL", "timestep 2e-8"});
+  expect_error(scene, "run 200", "runaway at step|non-finite");
+}
+
+TEST(BadInput, FixKeywords)
+{
+  const auto scene = one_disk();
+  expect_error(scene, "fix int all sphgran/integrate cfl 2", "cfl must be in \\(0, 1\\]");
+  expect_error(scene, "fix int all sphgran/integrate check 0", "check must be >= 1");
+  expect_error(scene, "fix int all sphgran/integrate cfl", "keyword cfl needs a value");
+  expect_error(scene, "fix int all sphgran/integrate colour 1", "Unknown fix sphgran/integrate keyword: colour");
+}

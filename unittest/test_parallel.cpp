@@ -1,0 +1,118 @@
+// 1 rank against 2 ranks, and restart against an uninterrupted run.
+// Run under mpirun -np 2: rank 0 also runs the serial reference alone.
+#include "sphgran_test.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace sphgran_test;
+
+namespace {
+
+// three vibrating, spinning disks; the middle one straddles x = 0, the
+// boundary between the two ranks' subdomains
+std::vector<std::string> three_disks()
+{
+  auto scene = disk_scene(61, "");
+  scene.insert(scene.end(),
+               {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "create_atoms 0 single -0.01 0.004 0 mol disk 2 rotate 0 0 0 1",
+                "create_atoms 0 single 0.011 -0.003 0 mol disk 3 rotate 0 0 0 1",
+                "fix int all sphgran/integrate",
+                "variable vx atom 0.4*x/0.003-200*y+0.3", "variable vy atom -0.2*y/0.003+200*x",
+                "velocity all set v_vx v_vy NULL"});
+  return scene;
+}
+
+using State = std::vector<std::vector<double>>;
+
+State state_of(Lammps &lmp)
+{
+  State s;
+  for (auto f : {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY, Lammps::RHO, Lammps::ESPH,
+                 Lammps::SXX, Lammps::SYY, Lammps::SXY})
+    s.push_back(lmp.gather(f));
+  return s;
+}
+
+// largest difference of each field, relative to that field's largest magnitude
+double relative_difference(const State &a, const State &b)
+{
+  double worst = 0.0;
+  for (size_t f = 0; f < a.size(); f++) {
+    double scale = 0.0, diff = 0.0;
+    for (size_t i = 0; i < a[f].size(); i++) {
+      scale = std::max(scale, std::fabs(a[f][i]));
+      diff = std::max(diff, std::fabs(a[f][i] - b[f][i]));
+    }
+    if (scale > 0.0) worst = std::max(worst, diff / scale);
+  }
+  return worst;
+}
+
+void broadcast(State &s, int root)
+{
+  for (auto &field : s) {
+    int n = (int) field.size();
+    MPI_Bcast(&n, 1, MPI_INT, root, MPI_COMM_WORLD);
+    field.resize(n);
+    MPI_Bcast(field.data(), n, MPI_DOUBLE, root, MPI_COMM_WORLD);
+  }
+}
+
+}    // namespace
+
+TEST(Parallel, OneRankAndTwoRanksAgree)
+{
+  int me, nprocs;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+
+  State serial(9);
+  if (me == 0) {
+    Lammps lmp(MPI_COMM_SELF);
+    lmp.cmds(three_disks());
+    lmp.cmd("run 100");
+    serial = state_of(lmp);
+  }
+  broadcast(serial, 0);
+
+  Lammps lmp(MPI_COMM_WORLD);
+  auto scene = three_disks();
+  scene.insert(scene.begin() + 4, "processors 2 1 1");
+  lmp.cmds(scene);
+  lmp.cmd("run 100");
+  // both ranks own particles of the middle disk
+  int owned = lmp.lmp->atom->nlocal, least;
+  MPI_Allreduce(&owned, &least, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  EXPECT_GT(least, 61);
+  const double diff = relative_difference(serial, state_of(lmp));
+  EXPECT_LT(diff, 1e-10);
+  ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference", as_text(diff));
+}
+
+// A run continued from a restart file matches the same run continued in one
+// session (both re-evaluate forces at the start of a run) to round-off.
+TEST(Restart, ContinuesAsIfNotStopped)
+{
+  const std::string file = "sphgran_restart_test.bin";
+  State continued, restarted;
+  {
+    Lammps lmp;
+    lmp.cmds(three_disks());
+    lmp.cmds({"run 50", "write_restart " + file, "run 50"});
+    continued = state_of(lmp);
+  }
+  {
+    Lammps lmp;
+    lmp.cmds({"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
+              "run 50"});
+    restarted = state_of(lmp);
+  }
+  const double diff = relative_difference(continued, restarted);
+  EXPECT_LT(diff, 1e-12);
+  ::testing::Test::RecordProperty("restart_relative_difference", as_text(diff));
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) std::remove(file.c_str());
+}

@@ -1,0 +1,225 @@
+// Unit tests of the pure physics pieces: kernel (Eq. 10), EOS (Eq. 27-32),
+// Jaumann rate (Eq. 5-6), artificial viscosity (Eq. 12-13) and artificial
+// stress (Eq. 18-25). No LAMMPS instance is involved.
+
+#include "sphgran_elastic.h"
+#include "sphgran_kernel.h"
+#include "sphgran_material.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace SPHGRAN;
+
+namespace {
+
+Material lead()
+{
+  Material m;
+  m.rho0 = 11340.0;
+  m.c0 = 1190.0;
+  m.S = 1.8;
+  m.Gamma = 2.0;
+  m.G = 5.6e9;
+  m.E = 16e9;
+  return m;
+}
+
+// sums of a square lattice of spacing dp around the origin, for h = 1.5 dp
+struct LatticeSums {
+  double w = 0.0;                          // sum V W
+  double gx = 0.0, gy = 0.0;               // sum V grad W
+  double bxx = 0.0, bxy = 0.0, byy = 0.0;  // sum V (x_j - x_i) (x) grad_i W
+};
+
+LatticeSums lattice_sums(const CubicSpline2D &kernel, double dp)
+{
+  LatticeSums s;
+  const double volume = dp * dp;
+  for (int a = -8; a <= 8; a++)
+    for (int b = -8; b <= 8; b++) {
+      // x_i at the origin, x_j = (a, b) dp; dx = x_i - x_j
+      const double dx = -a * dp, dy = -b * dp;
+      const double r = std::sqrt(dx * dx + dy * dy);
+      double w, dw_over_r;
+      kernel.evaluate(r, w, dw_over_r);
+      s.w += volume * w;
+      if (r == 0.0) continue;
+      s.gx += volume * dw_over_r * dx;
+      s.gy += volume * dw_over_r * dy;
+      s.bxx += volume * (-dx) * dw_over_r * dx;
+      s.bxy += volume * (-dx) * dw_over_r * dy;
+      s.byy += volume * (-dy) * dw_over_r * dy;
+    }
+  return s;
+}
+
+}    // namespace
+
+TEST(Kernel, IntegratesToOneOverThePlane)
+{
+  // integral of W over its support by polar quadrature
+  const CubicSpline2D kernel(1.0e-3);
+  const int n = 20000;
+  const double dr = kernel.support() / n;
+  double integral = 0.0;
+  for (int k = 0; k < n; k++) {
+    const double r = (k + 0.5) * dr;
+    integral += 2.0 * M_PI * r * kernel.value(r) * dr;
+  }
+  EXPECT_NEAR(integral, 1.0, 1e-6);
+  EXPECT_EQ(kernel.value(kernel.support()), 0.0);
+  EXPECT_EQ(kernel.derivative(2.5e-3), 0.0);
+}
+
+TEST(Kernel, LatticeNormalisationAndGradient)
+{
+  // On a square lattice the particle sums are quadratures of the kernel
+  // integrals: partition of unity and the identity first moment hold to
+  // better than 1% at the paper's h = 1.5 dp (0.34% and 0.67%), and to
+  // 0.02% at h = 3 dp; the odd moments vanish by symmetry.
+  const double dp = 1.0e-3;
+  for (double ratio : {1.5, 3.0}) {
+    const CubicSpline2D kernel(ratio * dp);
+    const LatticeSums s = lattice_sums(kernel, dp);
+    const double tolerance = ratio == 1.5 ? 1e-2 : 2e-4;
+    EXPECT_NEAR(s.w, 1.0, tolerance) << "h / dp = " << ratio;
+    EXPECT_NEAR(s.bxx, 1.0, tolerance) << "h / dp = " << ratio;
+    EXPECT_NEAR(s.byy, 1.0, tolerance) << "h / dp = " << ratio;
+    EXPECT_NEAR(s.gx, 0.0, 1e-12);
+    EXPECT_NEAR(s.gy, 0.0, 1e-12);
+    EXPECT_NEAR(s.bxy, 0.0, 1e-12);
+  }
+}
+
+TEST(Kernel, DerivativeMatchesFiniteDifference)
+{
+  const CubicSpline2D kernel(1.0);
+  for (double r : {0.1, 0.5, 0.99, 1.01, 1.5, 1.9}) {
+    const double eps = 1e-6;
+    const double fd = (kernel.value(r + eps) - kernel.value(r - eps)) / (2 * eps);
+    EXPECT_NEAR(kernel.derivative(r), fd, 1e-7) << "r = " << r;
+    double w, dw_over_r;
+    kernel.evaluate(r, w, dw_over_r);
+    EXPECT_DOUBLE_EQ(w, kernel.value(r));
+    EXPECT_NEAR(dw_over_r * r, kernel.derivative(r), 1e-14);
+  }
+}
+
+TEST(EquationOfState, ReferenceStateAndCoefficients)
+{
+  const Material m = lead();
+  const MieGrueneisen eos(m);
+  EXPECT_DOUBLE_EQ(m.a0(), 11340.0 * 1190.0 * 1190.0);    // 16.06 GPa
+  EXPECT_DOUBLE_EQ(m.b0(), m.a0() * 2.6);
+  EXPECT_DOUBLE_EQ(m.c0_coeff(), m.a0() * (1.6 + 3 * 0.64));
+  EXPECT_DOUBLE_EQ(eos.pressure(m.rho0, 0.0), 0.0);
+  EXPECT_NEAR(std::sqrt(eos.sound_speed_squared(m.rho0, 0.0)), 1190.0, 1e-9);
+}
+
+TEST(EquationOfState, HandComputedCompressionAndTension)
+{
+  const Material m = lead();
+  const MieGrueneisen eos(m);
+  const double a0 = 11340.0 * 1190.0 * 1190.0;
+  // compression: eta = 0.01, e = 100 J/kg
+  {
+    const double eta = 0.01, rho = 11340.0 * 1.01, e = 100.0;
+    const double ph = a0 * eta + 2.6 * a0 * eta * eta + 3.52 * a0 * eta * eta * eta;
+    const double expected = (1.0 - 0.5 * 2.0 * eta) * ph + 2.0 * rho * e;
+    EXPECT_NEAR(eos.pressure(rho, e), expected, 1e-6 * std::fabs(expected));
+    EXPECT_NEAR(expected, 1.65460e8, 1e4);    // 0.165 GPa
+  }
+  // tension: eta = -0.01, the Hugoniot is linear (Eq. 29)
+  {
+    const double eta = -0.01, rho = 11340.0 * 0.99;
+    const double expected = (1.0 + 0.5 * 2.0 * 0.01) * a0 * eta;
+    EXPECT_NEAR(eos.pressure(rho, 0.0), expected, 1e-6 * std::fabs(expected));
+    EXPECT_LT(eos.pressure(rho, 0.0), 0.0);
+  }
+  // sound speed by finite difference of p(rho) along an isentrope de = p / rho^2 drho
+  {
+    const double rho = 11340.0 * 1.02, e = 50.0, d = 1e-3;
+    const double p = eos.pressure(rho, e);
+    const double fd = (eos.pressure(rho + d, e + p / (rho * rho) * d) -
+                       eos.pressure(rho - d, e - p / (rho * rho) * d)) /
+        (2 * d);
+    EXPECT_NEAR(eos.sound_speed_squared(rho, e), fd, 1e-6 * fd);
+  }
+}
+
+TEST(Jaumann, PureShearAndVolumetricStrainRate)
+{
+  const double G = 5.6e9;
+  Tensor2 L;
+  L << 0.0, 1.0, 1.0, 0.0;    // pure shear, no spin
+  Tensor2 rate = jaumann_stress_rate(Tensor2::Zero(), L, G);
+  EXPECT_DOUBLE_EQ(rate(0, 1), 2.0 * G);
+  EXPECT_DOUBLE_EQ(rate(0, 0), 0.0);
+  L << 1.0, 0.0, 0.0, 1.0;    // areal expansion: deviatoric part of plane strain
+  rate = jaumann_stress_rate(Tensor2::Zero(), L, G);
+  EXPECT_NEAR(rate(0, 0), 2.0 * G * (1.0 - 2.0 / 3.0), 1e-3);
+  EXPECT_NEAR(rate(1, 1), 2.0 * G / 3.0, 1e-3);
+}
+
+TEST(Jaumann, RigidSpinRotatesAStressedState)
+{
+  // with L = W (rigid spin omega), s evolves as the rotated tensor R s R^T
+  const double omega = 3.0;
+  Tensor2 W;
+  W << 0.0, -omega, omega, 0.0;
+  Tensor2 s;
+  s << 2.0, 0.5, 0.5, -1.0;
+  const Tensor2 rate = jaumann_stress_rate(s, W, 5.6e9);
+  const Tensor2 expected = W * s - s * W;    // d/dt (R s R^T) at t = 0
+  EXPECT_NEAR((rate - expected).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(rate.trace(), 0.0, 1e-12);
+  EXPECT_NEAR(rate(0, 1), rate(1, 0), 1e-12);
+}
+
+TEST(ArtificialViscosity, OnlyOnApproach)
+{
+  EXPECT_EQ(artificial_viscosity(1.0, 1.0, 1.0, 1000.0, 1000.0, 1.0, 1.0), 0.0);
+  const double h = 1e-3, r2 = 1e-6, vx = -1e-3;    // approaching at 1 m/s over 1 mm
+  const double mu = h * vx / (r2 + 0.01 * h * h);
+  const double expected = (-1.0 * 1190.0 * mu + 1.0 * mu * mu) / 11340.0;
+  EXPECT_DOUBLE_EQ(artificial_viscosity(vx, r2, h, 1190.0, 11340.0, 1.0, 1.0), expected);
+  EXPECT_GT(expected, 0.0);
+}
+
+TEST(ArtificialStress, TensionOnlyInThePrincipalFrame)
+{
+  const double rho = 1000.0, eps = 0.3;
+  Tensor2 sigma;
+  sigma << -1e6, 0.0, 0.0, -2e6;    // compression: no artificial stress
+  EXPECT_EQ(artificial_stress(sigma, rho, eps).norm(), 0.0);
+
+  sigma << 1e6, 0.0, 0.0, -2e6;     // tension along x only
+  Tensor2 r = artificial_stress(sigma, rho, eps);
+  EXPECT_NEAR(r(0, 0), -eps * 1e6 / (rho * rho), 1e-12);
+  EXPECT_NEAR(r(1, 1), 0.0, 1e-12);
+  EXPECT_NEAR(r(0, 1), 0.0, 1e-12);
+
+  // the same state rotated by 30 degrees gives the rotated R
+  const double a = M_PI / 6.0;
+  Eigen::Matrix2d rot;
+  rot << std::cos(a), -std::sin(a), std::sin(a), std::cos(a);
+  const Tensor2 rotated = artificial_stress(rot * sigma * rot.transpose(), rho, eps);
+  EXPECT_NEAR((rotated - rot * r * rot.transpose()).norm(), 0.0, 1e-12);
+
+  // pure shear: one principal tension, one compression
+  sigma << 0.0, 1e6, 1e6, 0.0;
+  r = artificial_stress(sigma, rho, eps);
+  EXPECT_NEAR(r(0, 0), -0.5 * eps * 1e6 / (rho * rho), 1e-12);
+  EXPECT_NEAR(r(1, 1), -0.5 * eps * 1e6 / (rho * rho), 1e-12);
+  EXPECT_NEAR(r(0, 1), -0.5 * eps * 1e6 / (rho * rho), 1e-12);
+}
+
+TEST(SignalSpeed, PlaneStrainPWave)
+{
+  // lead: c^2 + 4 G / (3 rho) -> 1440 m/s
+  const double c = signal_speed(1190.0 * 1190.0, 5.6e9, 11340.0);
+  EXPECT_NEAR(c, std::sqrt(1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * 11340.0)), 1e-9);
+  EXPECT_NEAR(c, 1440.6, 0.5);
+}
