@@ -45,11 +45,13 @@ SRC
   opts=(-o "Dir::Etc::SourceList=$apt_dir/trixie-src.sources" -o Dir::Etc::SourceParts=/nonexistent
         -o "Dir::State::Lists=$apt_dir/lists" -o "Dir::Cache=$apt_dir/cache" -o APT::Sandbox::User=root)
   echo "fetching LAMMPS source $version from $uri (trixie, deb-src)" >&2
-  apt-get "${opts[@]}" -qq update >&2 || true
+  apt_log=$cache/apt.log
+  apt-get "${opts[@]}" -qq update >"$apt_log" 2>&1 || true
   # apt may fail on the small .dsc/.debian files while the tarball arrives:
   # the checksum below decides, not apt's exit code.
-  (cd "$cache" && apt-get "${opts[@]}" -qq source --download-only "lammps=$version" >&2) || true
+  (cd "$cache" && apt-get "${opts[@]}" -qq source --download-only "lammps=$version") >>"$apt_log" 2>&1 || true
   if ! verify "$cache/$tarball"; then
+    cat "$apt_log" >&2
     echo "ERROR: $cache/$tarball is missing or its SHA-256 is not $sha256." >&2
     echo "       Check the network to the Debian archive, or place the file there by hand, then run again." >&2
     exit 1

@@ -149,3 +149,35 @@ TEST(ElasticBody, PWaveSpeedInAPeriodicStrip)
   EXPECT_NEAR(speed, P_WAVE_SPEED, 0.03 * P_WAVE_SPEED);
   ::testing::Test::RecordProperty("p_wave_speed", as_text(speed));
 }
+
+// Tensile instability: a free lead strip stretched at 400 m/s from its ends
+// (a strain rate of 4e4/s) comes apart into clumps without artificial stress
+// and stays one body with it (epsilon = 0.3, n = 4). Fragments are counted as
+// clusters of particles closer than 1.5 dp.
+TEST(ElasticBody, ArtificialStressPreventsTensileFragmentation)
+{
+  auto fragments = [](const std::string &artificial_stress) {
+    const double dp = 5.0e-4;
+    Lammps lmp;
+    lmp.cmds({"units si", "dimension 2", "boundary f f p", "atom_style sphgran",
+              "lattice sq " + std::to_string(dp),
+              "region box block -0.03 0.03 -0.01 0.01 -2.5e-4 2.5e-4 units box",
+              "create_box 1 box", "region strip block -0.01 0.01 0 0.003 -2.5e-4 2.5e-4 units box",
+              "create_atoms 1 region strip", "set group all mol 1",
+              "set group all mass " + std::to_string(RHO0 * dp * dp),
+              "pair_style sphgran/elastic artificial_stress " + artificial_stress,
+              "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
+                  std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
+              "neighbor 1.5e-4 bin", "comm_modify cutoff 0.003", "timestep 5e-8",
+              "fix int all sphgran/integrate", "variable vx atom 400*x/0.01",
+              "velocity all set v_vx 0 NULL",
+              "compute clusters all cluster/atom " + std::to_string(1.5 * dp),
+              "compute fragments all chunk/atom c_clusters compress yes",
+              "thermo_style custom step c_fragments", "run 2000"});
+    return lmp.equal("c_fragments");
+  };
+  const double without = fragments("off"), with = fragments("0.3 4");
+  EXPECT_GT(without, 1.0);
+  EXPECT_EQ(with, 1.0);
+  ::testing::Test::RecordProperty("fragments_without_artificial_stress", as_text(without));
+}

@@ -47,7 +47,7 @@ double *material_field(Material &m, int index)
 
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
-    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr),
+    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), volume(nullptr),
     comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0)
 {
   restartinfo = 1;
@@ -73,6 +73,7 @@ PairSPHGranElastic::~PairSPHGranElastic()
   memory->destroy(xsph_correction);
   memory->destroy(gradient_sums);
   memory->destroy(stress_terms);
+  memory->destroy(volume);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -382,6 +383,8 @@ void PairSPHGranElastic::grow_scratch()
   memory->destroy(gradient_sums);
   memory->destroy(stress_terms);
   memory->destroy(xsph_correction);
+  memory->destroy(volume);
+  memory->create(volume, nmax, "sphgran/elastic:volume");
   memory->create(gradient_sums, nmax * NGRADIENT, "sphgran/elastic:gradient_sums");
   memory->create(stress_terms, nmax * NSTRESS, "sphgran/elastic:stress_terms");
   memory->create(xsph_correction, nmax, 2, "sphgran/elastic:xsph_correction");
@@ -430,17 +433,22 @@ void PairSPHGranElastic::compute_gradients()
   const double xsph_scale = xsph_flag ? xsph_epsilon : 0.0;
 
   memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
+  const int nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  kernel_pairs.clear();
+  first_pair.resize(inum + 1);
 
   for (int ii = 0; ii < inum; ii++) {
+    first_pair[ii] = (int) kernel_pairs.size();
     const int i = ilist[ii];
     const double xi = x[i][0], yi = x[i][1];
     const double vxi = v[i][0], vyi = v[i][1];
-    const double mi = rmass[i], rhoi = rho[i], vol_i = mi / rhoi;
+    const double mi = rmass[i], rhoi = rho[i], vol_i = volume[i];
     const int itype = type[i];
     const tagint moli = molecule[i];
     double *si = gradient_sums + NGRADIENT * i;
@@ -455,17 +463,19 @@ void PairSPHGranElastic::compute_gradients()
       const double rsq = dx * dx + dy * dy;
       if (rsq >= cutsq[itype][jtype]) continue;
 
+      const int pair_index = itype * ntp1 + jtype;
       double w, dw_over_r;
-      kernels[itype * ntp1 + jtype].evaluate(sqrt(rsq), w, dw_over_r);
+      kernels[pair_index].evaluate(sqrt(rsq), w, dw_over_r);
+      kernel_pairs.push_back({j, pair_index, dx, dy, w, dw_over_r});
       const double gx = dw_over_r * dx, gy = dw_over_r * dy;    // grad_i W_ij
       const double dvx = vxi - v[j][0], dvy = vyi - v[j][1];
-      const double mj = rmass[j], rhoj = rho[j], vol_j = mj / rhoj;
+      const double mj = rmass[j], rhoj = rho[j], vol_j = volume[j];
       const double v_dot_grad = dvx * gx + dvy * gy;
 
       // (v_j - v_i) (x) grad_i W and (x_j - x_i) (x) grad_i W, the same for both sides
       const double gxx = -dvx * gx, gxy = -dvx * gy, gyx = -dvy * gx, gyy = -dvy * gy;
       const double cxx = -dx * gx, cxy = -dx * gy, cyy = -dy * gy;
-      const double xsph_w = xsph_scale * w / (0.5 * (rhoi + rhoj));
+      const double xsph_w = xsph_flag ? xsph_scale * w / (0.5 * (rhoi + rhoj)) : 0.0;
 
       si[DRHO] += mj * v_dot_grad;
       si[GRAD_XX] += vol_j * gxx;
@@ -493,6 +503,7 @@ void PairSPHGranElastic::compute_gradients()
       }
     }
   }
+  first_pair[inum] = (int) kernel_pairs.size();
 }
 
 /* ----------------------------------------------------------------------
@@ -576,52 +587,34 @@ void PairSPHGranElastic::update_particles()
    and artificial stress (Eq. 16), energy (Eq. 15)
 ------------------------------------------------------------------------- */
 
-void PairSPHGranElastic::compute_forces(int eflag, int vflag)
+void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
 {
-  double **x = atom->x;
   double **f = atom->f;
   double **vest = atom->vest;
   double *desph = atom->desph;
   const double *rmass = atom->rmass;
-  const double *rho = atom->rho;
-  const int *type = atom->type;
-  const tagint *molecule = atom->molecule;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const int ntp1 = atom->ntypes + 1;
   const double n_exponent = artificial_stress_exponent;
   const bool integer_exponent_4 = (n_exponent == 4.0);
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1];
     const double vxi = vest[i][0], vyi = vest[i][1];
     const double mi = rmass[i];
-    const int itype = type[i];
-    const tagint moli = molecule[i];
     const double *ti = stress_terms + NSTRESS * i;
-    const int *jlist = firstneigh[i];
-    const int jnum = numneigh[i];
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (molecule[j] != moli) continue;
-      const int jtype = type[j];
-      const double dx = xi - x[j][0], dy = yi - x[j][1];
+    for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
+      const KernelPair &pair = kernel_pairs[p];
+      const int j = pair.j;
+      const int pair_index = pair.pair_index;
+      const double dx = pair.dx, dy = pair.dy, w = pair.w;
       const double rsq = dx * dx + dy * dy;
-      if (rsq >= cutsq[itype][jtype]) continue;
-
-      const int pair_index = itype * ntp1 + jtype;
-      const CubicSpline2D &kernel = kernels[pair_index];
-      double w, dw_over_r;
-      kernel.evaluate(sqrt(rsq), w, dw_over_r);
-      const double gx = dw_over_r * dx, gy = dw_over_r * dy;
+      const double gx = pair.dw_over_r * dx, gy = pair.dw_over_r * dy;
       const double *tj = stress_terms + NSTRESS * j;
       const double dvx = vxi - vest[j][0], dvy = vyi - vest[j][1];
       const double mj = rmass[j];
@@ -631,7 +624,7 @@ void PairSPHGranElastic::compute_forces(int eflag, int vflag)
       double ayy = ti[SR_YY] + tj[SR_YY];
       const double axy = ti[SR_XY] + tj[SR_XY];
       if (viscosity_flag) {
-        const double pi_ij = artificial_viscosity(dvx * dx + dvy * dy, rsq, kernel.h,
+        const double pi_ij = artificial_viscosity(dvx * dx + dvy * dy, rsq, kernels[pair_index].h,
                                                   0.5 * (ti[SOUND] + tj[SOUND]),
                                                   0.5 * (ti[DENSITY] + tj[DENSITY]), viscosity_alpha,
                                                   viscosity_beta);
@@ -795,5 +788,6 @@ void *PairSPHGranElastic::extract(const char *name, int &dim)
 
 double PairSPHGranElastic::memory_usage()
 {
-  return (double) nmax * (NGRADIENT + NSTRESS + 2) * sizeof(double);
+  return (double) nmax * (NGRADIENT + NSTRESS + 3) * sizeof(double) +
+      (double) kernel_pairs.capacity() * sizeof(KernelPair) + (double) first_pair.capacity() * sizeof(int);
 }

@@ -77,6 +77,16 @@ class PairSPHGranElastic : public Pair {
   int nmax;
   double *gradient_sums;    // pass 1, NGRADIENT per atom, reverse-communicated
   double *stress_terms;     // pass 2 inputs, NSTRESS per atom, forward-communicated
+  double *volume;           // m / rho of owned and ghost atoms, for pass 1
+  // the pairs of the same disk within the kernel support, found in pass 1
+  // and walked again in pass 2, so that pass 2 needs no distances or kernels
+  struct KernelPair {
+    int j, pair_index;
+    double dx, dy, w, dw_over_r;
+  };
+  std::vector<KernelPair> kernel_pairs;
+  std::vector<int> first_pair;    // per ilist entry, and one past the end
+
   int comm_stage;
   double state_dt;
   int state_groupbit;

@@ -46,9 +46,12 @@ inline double artificial_viscosity(double v_dot_x, double r_squared, double h, d
 // R is R' rotated back to x, y (Eq. 18-20). Tension is positive.
 inline Tensor2 artificial_stress(const Tensor2 &stress, double density, double epsilon)
 {
-  const double theta = 0.5 * std::atan2(2.0 * stress(0, 1), stress(0, 0) - stress(1, 1));
-  const double c = std::cos(theta), s = std::sin(theta);
-  const double cc = c * c, ss = s * s, sc = s * c;
+  // cos 2theta and sin 2theta of Eq. 21 from the Mohr circle, without trigonometry
+  const double half_difference = 0.5 * (stress(0, 0) - stress(1, 1));
+  const double radius = std::sqrt(half_difference * half_difference + stress(0, 1) * stress(0, 1));
+  const double cos2 = radius > 0.0 ? half_difference / radius : 1.0;
+  const double sin2 = radius > 0.0 ? stress(0, 1) / radius : 0.0;
+  const double cc = 0.5 * (1.0 + cos2), ss = 0.5 * (1.0 - cos2), sc = 0.5 * sin2;
   const double principal_xx = cc * stress(0, 0) + 2.0 * sc * stress(0, 1) + ss * stress(1, 1);
   const double principal_yy = ss * stress(0, 0) - 2.0 * sc * stress(0, 1) + cc * stress(1, 1);
   const double scale = -epsilon / (density * density);

@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Period and amplitude decay of examples/oscillating-plate, and its figure.
+
+Usage: plot_oscillating_plate.py OUT.png LABEL=tip.dat [LABEL=tip.dat ...]
+Each tip.dat is fix ave/time output (step, tip deflection); the time step is
+read from the 'dt' line the deck writes next to it (dt.txt) or given as
+LABEL=tip.dat:dt. Prints, per file, the period from the zero crossings of the
+deflection and the ratio of the last to the first peak.
+"""
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+THIN_PLATE_PERIOD = 0.25406  # s, omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), k L = 1.875
+
+
+def analyse(time, y):
+    # deflection about its mean; upward zero crossings by linear interpolation
+    y0 = y - 0.5 * (y.max() + y.min())
+    crossings = [time[i] - y0[i] * (time[i + 1] - time[i]) / (y0[i + 1] - y0[i])
+                 for i in range(len(y0) - 1) if y0[i] < 0.0 <= y0[i + 1]]
+    period = float(np.mean(np.diff(crossings))) if len(crossings) >= 2 else float("nan")
+    peaks = [y[i] for i in range(1, len(y) - 1) if y[i] >= y[i - 1] and y[i] > y[i + 1] and y[i] > 0]
+    decay = peaks[-1] / peaks[0] if len(peaks) >= 2 else float("nan")
+    return period, decay, len(peaks)
+
+
+def main(argv):
+    if len(argv) < 3:
+        print(__doc__, file=sys.stderr)
+        return 2
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for item in argv[2:]:
+        label, spec = item.split("=", 1)
+        path, dt = spec.split(":")
+        data = np.loadtxt(path, comments="#")
+        time, y = data[:, 0] * float(dt), data[:, 1]
+        period, decay, npeaks = analyse(time, y)
+        print(f"{label}: period {period:.4f} s ({100 * (period / THIN_PLATE_PERIOD - 1):+.1f}% against "
+              f"the thin-plate {THIN_PLATE_PERIOD} s), last/first of {npeaks} peaks {decay:.3f}")
+        ax.plot(time, y * 1e3, label=f"{label}: T = {period:.4f} s")
+    ax.axvline(THIN_PLATE_PERIOD, color="grey", ls=":", label=f"thin-plate period {THIN_PLATE_PERIOD} s")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("tip deflection (mm)")
+    ax.set_title("oscillating plate, L = 0.2 m, H = 0.02 m")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(argv[1], dpi=120)
+    print(f"wrote {argv[1]}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
