@@ -43,6 +43,7 @@ def main():
     parser.add_argument("--decks", nargs="+", default=DECKS)
     parser.add_argument("--output", default=os.path.join(HERE, "throughput"))
     args = parser.parse_args()
+    args.lmp = os.path.abspath(args.lmp)
 
     samples = {}
     natoms = 0

@@ -32,7 +32,7 @@ TEST(BadInput, PairStyleKeywords)
 {
   const auto setup = box_only();
   expect_error(setup, "pair_style sphgran/elastic frobnicate 1", "Unknown pair style sphgran/elastic keyword: frobnicate");
-  expect_error(setup, "pair_style sphgran/elastic viscosity 1", "keyword viscosity needs 2 value");
+  expect_error(setup, "pair_style sphgran/elastic viscosity 1", "keyword viscosity needs .off. or 2 value");
   expect_error(setup, "pair_style sphgran/elastic viscosity -1 1", "alpha and beta must be >= 0");
   expect_error(setup, "pair_style sphgran/elastic artificial_stress 0 4", "epsilon and n must be > 0");
   expect_error(setup, "pair_style sphgran/elastic xsph 2", "xsph epsilon must be in \\(0, 1\\]");

@@ -30,6 +30,7 @@ namespace {
 // layout of the per-atom scratch arrays
 enum { DRHO = 0, GRAD_XX, GRAD_XY, GRAD_YX, GRAD_YY, CORR_XX, CORR_XY, CORR_YY, XSPH_X, XSPH_Y,
        NGRADIENT };
+// 8 doubles: one cache line per particle in pass 2
 enum { SR_XX = 0, SR_YY, SR_XY, ART_XX, ART_YY, ART_XY, SOUND, DENSITY, NSTRESS };
 enum { STAGE_GRADIENTS, STAGE_STRESS };
 
@@ -47,7 +48,7 @@ double *material_field(Material &m, int index)
 
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
-    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), volume(nullptr),
+    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr),
     comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0)
 {
   restartinfo = 1;
@@ -73,7 +74,7 @@ PairSPHGranElastic::~PairSPHGranElastic()
   memory->destroy(xsph_correction);
   memory->destroy(gradient_sums);
   memory->destroy(stress_terms);
-  memory->destroy(volume);
+  memory->sfree(particles);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -110,68 +111,46 @@ void PairSPHGranElastic::allocate()
 void PairSPHGranElastic::settings(int narg, char **arg)
 {
   int iarg = 0;
+  // a keyword followed by 'off' or by its numbers; returns the words used
+  auto switchable = [&](const std::string &key, int &flag, std::initializer_list<double *> values) {
+    const int nvalues = (int) values.size();
+    if (iarg + 1 < narg && strcmp(arg[iarg + 1], "off") == 0) {
+      flag = 0;
+      return 2;
+    }
+    if (iarg + nvalues >= narg)
+      error->all(FLERR, "Pair style sphgran/elastic: keyword {} needs 'off' or {} value(s)", key,
+                 nvalues);
+    flag = 1;
+    int k = 1;
+    for (double *value : values) *value = utils::numeric(FLERR, arg[iarg + k++], false, lmp);
+    return nvalues + 1;
+  };
+
   while (iarg < narg) {
     const std::string key = arg[iarg];
-    auto off = [&](int nvalues) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "Pair style sphgran/elastic: keyword {} needs 'off' or {} value(s)", key,
-                   nvalues);
-      return strcmp(arg[iarg + 1], "off") == 0;
-    };
-    auto need = [&](int nvalues) {
-      if (iarg + nvalues >= narg)
-        error->all(FLERR, "Pair style sphgran/elastic: keyword {} needs {} value(s)", key, nvalues);
-    };
     if (key == "viscosity") {
-      if (off(2)) {
-        viscosity_flag = 0;
-        iarg += 2;
-        continue;
-      }
-      need(2);
-      viscosity_flag = 1;
-      viscosity_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      viscosity_beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (viscosity_alpha < 0.0 || viscosity_beta < 0.0)
+      iarg += switchable(key, viscosity_flag, {&viscosity_alpha, &viscosity_beta});
+      if (viscosity_flag && (viscosity_alpha < 0.0 || viscosity_beta < 0.0))
         error->all(FLERR, "Pair style sphgran/elastic: viscosity alpha and beta must be >= 0");
-      iarg += 3;
     } else if (key == "artificial_stress") {
-      if (off(2)) {
-        artificial_stress_flag = 0;
-        iarg += 2;
-        continue;
-      }
-      need(2);
-      artificial_stress_flag = 1;
-      artificial_stress_epsilon = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      artificial_stress_exponent = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (artificial_stress_epsilon <= 0.0 || artificial_stress_exponent <= 0.0)
+      iarg += switchable(key, artificial_stress_flag,
+                         {&artificial_stress_epsilon, &artificial_stress_exponent});
+      if (artificial_stress_flag &&
+          (artificial_stress_epsilon <= 0.0 || artificial_stress_exponent <= 0.0))
         error->all(FLERR,
                    "Pair style sphgran/elastic: artificial_stress epsilon and n must be > 0 "
                    "(use 'artificial_stress off' to switch it off)");
-      iarg += 3;
     } else if (key == "xsph") {
-      if (off(1)) {
-        xsph_flag = 0;
-        iarg += 2;
-        continue;
-      }
-      need(1);
-      xsph_flag = 1;
-      xsph_epsilon = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (xsph_epsilon <= 0.0 || xsph_epsilon > 1.0)
+      iarg += switchable(key, xsph_flag, {&xsph_epsilon});
+      if (xsph_flag && (xsph_epsilon <= 0.0 || xsph_epsilon > 1.0))
         error->all(FLERR,
                    "Pair style sphgran/elastic: xsph epsilon must be in (0, 1] "
                    "(use 'xsph off' to switch it off)");
-      iarg += 2;
     } else if (key == "gradient") {
-      need(1);
-      if (strcmp(arg[iarg + 1], "corrected") == 0)
-        corrected_gradient_flag = 1;
-      else if (strcmp(arg[iarg + 1], "plain") == 0)
-        corrected_gradient_flag = 0;
-      else
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "plain")))
         error->all(FLERR, "Pair style sphgran/elastic: gradient must be 'corrected' or 'plain'");
+      corrected_gradient_flag = strcmp(arg[iarg + 1], "corrected") == 0;
       iarg += 2;
     } else {
       error->all(FLERR,
@@ -383,8 +362,8 @@ void PairSPHGranElastic::grow_scratch()
   memory->destroy(gradient_sums);
   memory->destroy(stress_terms);
   memory->destroy(xsph_correction);
-  memory->destroy(volume);
-  memory->create(volume, nmax, "sphgran/elastic:volume");
+  memory->sfree(particles);
+  particles = (Particle *) memory->smalloc(sizeof(Particle) * nmax, "sphgran/elastic:particles");
   memory->create(gradient_sums, nmax * NGRADIENT, "sphgran/elastic:gradient_sums");
   memory->create(stress_terms, nmax * NSTRESS, "sphgran/elastic:stress_terms");
   memory->create(xsph_correction, nmax, 2, "sphgran/elastic:xsph_correction");
@@ -434,42 +413,51 @@ void PairSPHGranElastic::compute_gradients()
 
   memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
   const int nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
+  for (int i = 0; i < nall; i++)
+    particles[i] = {x[i][0], x[i][1], v[i][0],    v[i][1], rmass[i] / rho[i],
+                    rmass[i], rho[i], molecule[i], type[i]};
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
   const int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  kernel_pairs.clear();
+  // room for every listed pair, so that the loop writes through a local pointer
+  bigint listed = 0;
+  for (int ii = 0; ii < inum; ii++) listed += numneigh[ilist[ii]];
+  if ((bigint) kernel_pairs.size() < listed) kernel_pairs.resize(listed + listed / 8);
   first_pair.resize(inum + 1);
+  KernelPair *pairs_out = kernel_pairs.data();
+  int npairs = 0;
 
   for (int ii = 0; ii < inum; ii++) {
-    first_pair[ii] = (int) kernel_pairs.size();
+    first_pair[ii] = npairs;
     const int i = ilist[ii];
-    const double xi = x[i][0], yi = x[i][1];
-    const double vxi = v[i][0], vyi = v[i][1];
-    const double mi = rmass[i], rhoi = rho[i], vol_i = volume[i];
-    const int itype = type[i];
-    const tagint moli = molecule[i];
-    double *si = gradient_sums + NGRADIENT * i;
+    const Particle &pi = particles[i];
+    const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy;
+    const double mi = pi.mass, rhoi = pi.rho, vol_i = pi.volume;
+    const int itype = pi.type;
+    const tagint moli = pi.molecule;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    // i's sums stay in registers: the j updates below could alias them in memory
+    double si[NGRADIENT] = {0.0};
 
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (molecule[j] != moli) continue;
-      const int jtype = type[j];
-      const double dx = xi - x[j][0], dy = yi - x[j][1];
+      const Particle &pj = particles[j];
+      if (pj.molecule != moli) continue;
+      const int jtype = pj.type;
+      const double dx = xi - pj.x, dy = yi - pj.y;
       const double rsq = dx * dx + dy * dy;
       if (rsq >= cutsq[itype][jtype]) continue;
 
       const int pair_index = itype * ntp1 + jtype;
       double w, dw_over_r;
       kernels[pair_index].evaluate(sqrt(rsq), w, dw_over_r);
-      kernel_pairs.push_back({j, pair_index, dx, dy, w, dw_over_r});
+      pairs_out[npairs++] = {j, pair_index, dx, dy, w, dw_over_r};
       const double gx = dw_over_r * dx, gy = dw_over_r * dy;    // grad_i W_ij
-      const double dvx = vxi - v[j][0], dvy = vyi - v[j][1];
-      const double mj = rmass[j], rhoj = rho[j], vol_j = volume[j];
+      const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
+      const double mj = pj.mass, rhoj = pj.rho, vol_j = pj.volume;
       const double v_dot_grad = dvx * gx + dvy * gy;
 
       // (v_j - v_i) (x) grad_i W and (x_j - x_i) (x) grad_i W, the same for both sides
@@ -502,8 +490,10 @@ void PairSPHGranElastic::compute_gradients()
         sj[XSPH_Y] += mi * xsph_w * dvy;
       }
     }
+    double *sums_i = gradient_sums + NGRADIENT * i;
+    for (int c = 0; c < NGRADIENT; c++) sums_i[c] += si[c];
   }
-  first_pair[inum] = (int) kernel_pairs.size();
+  first_pair[inum] = npairs;
 }
 
 /* ----------------------------------------------------------------------
@@ -600,12 +590,18 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
+  // pass 2 reads the velocity estimate and mass from the packed records
+  const int nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    particles[i].vx = vest[i][0];
+    particles[i].vy = vest[i][1];
+  }
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double vxi = vest[i][0], vyi = vest[i][1];
-    const double mi = rmass[i];
     const double *ti = stress_terms + NSTRESS * i;
+    const Particle &pi = particles[i];
+    const double vxi = pi.vx, vyi = pi.vy, mi = pi.mass;
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
     for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
@@ -616,8 +612,9 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
       const double rsq = dx * dx + dy * dy;
       const double gx = pair.dw_over_r * dx, gy = pair.dw_over_r * dy;
       const double *tj = stress_terms + NSTRESS * j;
-      const double dvx = vxi - vest[j][0], dvy = vyi - vest[j][1];
-      const double mj = rmass[j];
+      const Particle &pj = particles[j];
+      const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
+      const double mj = pj.mass;
 
       // sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I   (Eq. 11)
       double axx = ti[SR_XX] + tj[SR_XX];
@@ -788,6 +785,6 @@ void *PairSPHGranElastic::extract(const char *name, int &dim)
 
 double PairSPHGranElastic::memory_usage()
 {
-  return (double) nmax * (NGRADIENT + NSTRESS + 3) * sizeof(double) +
+  return (double) nmax * ((NGRADIENT + NSTRESS + 2) * sizeof(double) + sizeof(Particle)) +
       (double) kernel_pairs.capacity() * sizeof(KernelPair) + (double) first_pair.capacity() * sizeof(int);
 }

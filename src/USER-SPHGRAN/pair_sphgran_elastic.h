@@ -77,7 +77,13 @@ class PairSPHGranElastic : public Pair {
   int nmax;
   double *gradient_sums;    // pass 1, NGRADIENT per atom, reverse-communicated
   double *stress_terms;     // pass 2 inputs, NSTRESS per atom, forward-communicated
-  double *volume;           // m / rho of owned and ghost atoms, for pass 1
+  // what pass 1 reads of each owned and ghost atom, packed in one cache line
+  struct Particle {
+    double x, y, vx, vy, volume, mass, rho;
+    tagint molecule;
+    int type;
+  };
+  Particle *particles;
   // the pairs of the same disk within the kernel support, found in pass 1
   // and walked again in pass 2, so that pass 2 needs no distances or kernels
   struct KernelPair {

@@ -47,20 +47,16 @@ struct CubicSpline2D {
     return 0.0;
   }
 
-  // Both at once, for the pair loops: W and (dW/dr)/r.
+  // Both at once, for the pair loops: W and (dW/dr)/r, without branches.
+  // With t = max(2 - R, 0) and q = max(1 - R, 0), Eq. 10 is
+  // W = alpha_d (t^3 - 4 q^3) / 6 on the whole support.
   void evaluate(double r, double &w, double &dw_over_r) const
   {
     const double R = r * inv_h;
-    if (R < 1.0) {
-      w = alpha_d * (2.0 / 3.0 - R * R + 0.5 * R * R * R);
-      dw_over_r = alpha_d * inv_h * inv_h * (-2.0 + 1.5 * R);
-    } else if (R < 2.0) {
-      const double t = 2.0 - R;
-      w = alpha_d * t * t * t / 6.0;
-      dw_over_r = -0.5 * alpha_d * inv_h * t * t / r;
-    } else {
-      w = dw_over_r = 0.0;
-    }
+    const double t = 2.0 - R > 0.0 ? 2.0 - R : 0.0;
+    const double q = 1.0 - R > 0.0 ? 1.0 - R : 0.0;
+    w = alpha_d * (t * t * t - 4.0 * q * q * q) * (1.0 / 6.0);
+    dw_over_r = alpha_d * inv_h * (2.0 * q * q - 0.5 * t * t) / r;
   }
 };
 
