@@ -29,9 +29,10 @@ using namespace SPHGRAN;
 namespace {
 // layout of the per-atom scratch arrays
 enum { DRHO = 0, GRAD_XX, GRAD_XY, GRAD_YX, GRAD_YY, CORR_XX, CORR_XY, CORR_YY, XSPH_X, XSPH_Y,
-       NGRADIENT };
+       COLOUR, COLOUR_X, COLOUR_Y, NGRADIENT };
 // 8 doubles: one cache line per particle in pass 2
 enum { SR_XX = 0, SR_YY, SR_XY, ART_XX, ART_YY, ART_XY, SOUND, DENSITY, NSTRESS };
+static_assert(NSTRESS == 8 && SOUND == 6 && DENSITY == 7, "update the accessors in the header");
 enum { STAGE_GRADIENTS, STAGE_STRESS };
 
 const char *const material_keys[] = {"rho0", "c", "S", "Gamma", "G", "E"};
@@ -48,8 +49,8 @@ double *material_field(Material &m, int index)
 
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
-    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr),
-    comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0)
+    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr), colour(nullptr),
+    comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0), colour_flag(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -75,6 +76,7 @@ PairSPHGranElastic::~PairSPHGranElastic()
   memory->destroy(gradient_sums);
   memory->destroy(stress_terms);
   memory->sfree(particles);
+  memory->sfree(colour);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -345,6 +347,13 @@ double PairSPHGranElastic::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
+int PairSPHGranElastic::atom_ntypes() const
+{
+  return atom->ntypes;
+}
+
+/* ---------------------------------------------------------------------- */
+
 double PairSPHGranElastic::min_smoothing_length() const
 {
   double hmin = 0.0;
@@ -364,6 +373,8 @@ void PairSPHGranElastic::grow_scratch()
   memory->destroy(xsph_correction);
   memory->sfree(particles);
   particles = (Particle *) memory->smalloc(sizeof(Particle) * nmax, "sphgran/elastic:particles");
+  memory->sfree(colour);
+  colour = (Colour *) memory->smalloc(sizeof(Colour) * nmax, "sphgran/elastic:colour");
   memory->create(gradient_sums, nmax * NGRADIENT, "sphgran/elastic:gradient_sums");
   memory->create(stress_terms, nmax * NSTRESS, "sphgran/elastic:stress_terms");
   memory->create(xsph_correction, nmax, 2, "sphgran/elastic:xsph_correction");
@@ -475,6 +486,11 @@ void PairSPHGranElastic::compute_gradients()
       si[CORR_YY] += vol_j * cyy;
       si[XSPH_X] -= mj * xsph_w * dvx;
       si[XSPH_Y] -= mj * xsph_w * dvy;
+      if (colour_flag) {
+        si[COLOUR] += vol_j * w;
+        si[COLOUR_X] += vol_j * gx;
+        si[COLOUR_Y] += vol_j * gy;
+      }
 
       if (newton_pair || j < nlocal) {
         double *sj = gradient_sums + NGRADIENT * j;
@@ -488,6 +504,11 @@ void PairSPHGranElastic::compute_gradients()
         sj[CORR_YY] += vol_i * cyy;
         sj[XSPH_X] += mi * xsph_w * dvx;
         sj[XSPH_Y] += mi * xsph_w * dvy;
+        if (colour_flag) {
+          sj[COLOUR] += vol_i * w;
+          sj[COLOUR_X] -= vol_i * gx;
+          sj[COLOUR_Y] -= vol_i * gy;
+        }
       }
     }
     double *sums_i = gradient_sums + NGRADIENT * i;
@@ -514,7 +535,7 @@ void PairSPHGranElastic::update_particles()
   double fastest = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
-    const double *si = gradient_sums + NGRADIENT * i;
+    double *si = gradient_sums + NGRADIENT * i;
     double *ti = stress_terms + NSTRESS * i;
     const Material &mat = materials[type[i]];
 
@@ -538,6 +559,13 @@ void PairSPHGranElastic::update_particles()
     stress_rate[i][AtomVecSPHGran::YY] = rate(1, 1);
     stress_rate[i][AtomVecSPHGran::XY] = rate(0, 1);
     drho[i] = si[DRHO];
+    if (colour_flag) {
+      // the colour function includes the particle itself (Eq. 37)
+      const int self = type[i] * (atom->ntypes + 1) + type[i];
+      colour[i].value = si[COLOUR] + particles[i].volume * kernels[self].value(0.0);
+      colour[i].gradient_x = si[COLOUR_X];
+      colour[i].gradient_y = si[COLOUR_Y];
+    }
     if (state_dt > 0.0 && (mask[i] & state_groupbit)) {
       rho[i] += state_dt * si[DRHO];
       s[AtomVecSPHGran::XX] += state_dt * rate(0, 0);
@@ -785,6 +813,6 @@ void *PairSPHGranElastic::extract(const char *name, int &dim)
 
 double PairSPHGranElastic::memory_usage()
 {
-  return (double) nmax * ((NGRADIENT + NSTRESS + 2) * sizeof(double) + sizeof(Particle)) +
+  return (double) nmax * ((NGRADIENT + NSTRESS + 2) * sizeof(double) + sizeof(Particle) + sizeof(Colour)) +
       (double) kernel_pairs.capacity() * sizeof(KernelPair) + (double) first_pair.capacity() * sizeof(int);
 }

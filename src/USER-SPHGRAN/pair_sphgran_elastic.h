@@ -59,6 +59,23 @@ class PairSPHGranElastic : public Pair {
   }
   const SPHGRAN::Material &material(int type) const { return materials[type]; }
 
+  // For the contact styles. The colour function (Eq. 37) and its gradient
+  // (Eq. 39 without the sign) of owned atoms, computed once requested.
+  struct Colour {
+    double value, gradient_x, gradient_y;
+  };
+  void request_colour() { colour_flag = 1; }
+  const Colour &colour_of(int i) const { return colour[i]; }
+  // of owned and ghost atoms after compute(): sound speed, density, volume
+  double sound_speed(int i) const { return stress_terms[NSTRESS_RECORD * i + SOUND_SLOT]; }
+  double density(int i) const { return stress_terms[NSTRESS_RECORD * i + DENSITY_SLOT]; }
+  double volume(int i) const { return particles[i].volume; }
+  const SPHGRAN::CubicSpline2D &kernel(int itype, int jtype) const
+  {
+    return kernels[itype * (atom_ntypes() + 1) + jtype];
+  }
+  double particle_spacing(int type) const { return spacing[type][type]; }
+
  protected:
   // switches and constants of the settings line
   int viscosity_flag, artificial_stress_flag, xsph_flag, corrected_gradient_flag;
@@ -96,6 +113,11 @@ class PairSPHGranElastic : public Pair {
   int comm_stage;
   double state_dt;
   int state_groupbit;
+  int colour_flag;
+  Colour *colour;
+  // the layout of stress_terms that the accessors above rely on
+  static constexpr int NSTRESS_RECORD = 8, SOUND_SLOT = 6, DENSITY_SLOT = 7;
+  int atom_ntypes() const;
 
   void allocate();
   void grow_scratch();

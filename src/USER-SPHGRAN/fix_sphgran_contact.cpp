@@ -1,0 +1,317 @@
+/* ----------------------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+   Equation numbers refer to Tayeb, Mao & Zhang, IMECE2016-67553.
+------------------------------------------------------------------------- */
+
+#include "fix_sphgran_contact.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+#include "pair_sphgran_elastic.h"
+#include "sphgran_contact.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace SPHGRAN;
+
+namespace {
+enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)),
+    area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
+    stats{0.0, 0.0, 0.0}, detect_now(1)
+{
+  if (strcmp(group->names[igroup], "all") != 0)
+    error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
+  peratom_flag = 1;
+  size_peratom_cols = NBOUNDARY;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 0;
+  virial_global_flag = virial_peratom_flag = 1;
+  thermo_virial = 1;
+  comm_forward = NBOUNDARY;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (iarg + 1 >= narg) error->all(FLERR, "Fix sphgran/contact: keyword {} needs a value", arg[iarg]);
+    const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (strcmp(arg[iarg], "threshold") == 0) {
+      if (value <= 0.0 || value >= 1.0)
+        error->all(FLERR, "Fix sphgran/contact: threshold must be in (0, 1); the paper uses 0.85-0.90");
+      threshold = value;
+    } else if (strcmp(arg[iarg], "critical_angle") == 0) {
+      if (value <= 0.0 || value >= 180.0)
+        error->all(FLERR, "Fix sphgran/contact: critical_angle must be in (0, 180) degrees");
+      cos_critical = std::cos(value * M_PI / 180.0);
+    } else if (strcmp(arg[iarg], "area") == 0) {
+      if (value <= 0.0)
+        error->all(FLERR, "Fix sphgran/contact: area (contact length per particle, in d0) must be > 0");
+      area_factor = value;
+    } else if (strcmp(arg[iarg], "every") == 0) {
+      every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (every < 1) error->all(FLERR, "Fix sphgran/contact: every must be >= 1 step");
+    } else {
+      error->all(FLERR,
+                 "Unknown fix sphgran/contact keyword: {} (expected threshold, critical_angle, "
+                 "area, every)",
+                 arg[iarg]);
+    }
+    iarg += 2;
+  }
+
+  FixSPHGranContact::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  for (int i = 0; i < atom->nmax; i++)
+    for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGranContact::~FixSPHGranContact()
+{
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(boundary);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGranContact::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranContact::init()
+{
+  pair = dynamic_cast<PairSPHGranElastic *>(force->pair_match("^sphgran/elastic", 0));
+  if (!pair)
+    error->all(FLERR, "Fix sphgran/contact requires pair_style sphgran/elastic: it takes the "
+                      "colour function, densities and sound speeds from it");
+  pair->request_colour();
+
+  double cut = 0.0;
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const double d0 = pair->particle_spacing(t);
+    cut = std::max(cut, contact_distance(d0, d0));
+  }
+  // forces go to owned atoms only (post_force comes after the reverse
+  // communication of forces), so every rank sees each pair it owns a side of
+  auto req = neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF);
+  req->set_cutoff(cut);
+  detect_now = 1;
+}
+
+void FixSPHGranContact::init_list(int /*id*/, NeighList *ptr)
+{
+  list = ptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranContact::setup(int vflag)
+{
+  detect_now = 1;
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   Eq. 37: a particle whose colour sum (1 for a full kernel) is below the
+   threshold is on the boundary (reading: relative to the full value 1)
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::detect_boundary()
+{
+  for (int i = 0; i < atom->nlocal; i++)
+    boundary[i][FLAG] = pair->colour_of(i).value < threshold ? 1.0 : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   Eq. 38-39: the outward normal of boundary particles, -grad psi / |grad psi|
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::update_normals()
+{
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (boundary[i][FLAG] == 0.0) {
+      boundary[i][NORMAL_X] = boundary[i][NORMAL_Y] = 0.0;
+      continue;
+    }
+    const auto &c = pair->colour_of(i);
+    const double length = std::sqrt(c.gradient_x * c.gradient_x + c.gradient_y * c.gradient_y);
+    boundary[i][NORMAL_X] = length > 0.0 ? -c.gradient_x / length : 0.0;
+    boundary[i][NORMAL_Y] = length > 0.0 ? -c.gradient_y / length : 0.0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranContact::post_force(int vflag)
+{
+  v_init(vflag);
+  if (detect_now || update->ntimestep % every == 0) detect_boundary();
+  detect_now = 0;
+  update_normals();
+  comm->forward_comm(this);
+
+  double **x = atom->x, **f = atom->f, **vest = atom->vest;
+  const tagint *molecule = atom->molecule, *tag = atom->tag;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+
+  contacts.clear();
+  double ncontacts = 0.0, deepest = 0.0, nboundary = 0.0;
+  for (int i = 0; i < nlocal; i++) nboundary += boundary[i][FLAG];
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    if (boundary[i][FLAG] == 0.0) continue;
+    const int itype = type[i];
+    const Material &mat_i = pair->material(itype);
+    const double d_i = pair->particle_spacing(itype);
+    const Vec2 n_i = {boundary[i][NORMAL_X], boundary[i][NORMAL_Y]};
+    const int *jlist = firstneigh[i];
+
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (boundary[j][FLAG] == 0.0 || molecule[j] == molecule[i]) continue;
+      const int jtype = type[j];
+      const double d_j = pair->particle_spacing(jtype);
+      const Vec2 r_ij = {x[j][0] - x[i][0], x[j][1] - x[i][1]};
+      const double rsq = dot(r_ij, r_ij);
+      const double cut = contact_distance(d_i, d_j);
+      if (rsq >= cut * cut) continue;
+
+      Vec2 n_av;
+      const Vec2 n_j = {boundary[j][NORMAL_X], boundary[j][NORMAL_Y]};
+      if (!average_normal(n_i, n_j, r_ij, cos_critical, n_av)) continue;
+      const double depth = penetration(d_i, d_j, r_ij, n_av);
+      if (depth <= 0.0) continue;
+      const double rate =
+          penetration_rate({vest[i][0], vest[i][1]}, {vest[j][0], vest[j][1]}, n_av);
+      const Material &mat_j = pair->material(jtype);
+      const PenaltyParameters penalty =
+          penalty_parameters(pair->density(i), pair->sound_speed(i), mat_i.E, pair->density(j),
+                             pair->sound_speed(j), mat_j.E, 0.5 * (d_i + d_j));
+      const double traction = contact_traction(depth, rate, penalty);
+      if (traction <= 0.0) continue;
+
+      // Eq. 43 weighs the traction by A_i W_ij V_j; the mean of the i and j
+      // weights gives one pair force, applied to both (momentum exact)
+      const double w = pair->kernel(itype, jtype).value(std::sqrt(rsq));
+      const double weight =
+          0.5 * area_factor * (d_i * pair->volume(j) + d_j * pair->volume(i)) * w;
+      const double fx = traction * weight * n_av.x, fy = traction * weight * n_av.y;
+      f[i][0] -= fx;
+      f[i][1] -= fy;
+      int owned[2] = {i, j};
+      int nowned = 1;
+      if (j < nlocal) {
+        f[j][0] += fx;
+        f[j][1] += fy;
+        nowned = 2;
+      }
+      if (evflag) {
+        // x_i - x_j times the force on i
+        double v[6] = {r_ij.x * fx, r_ij.y * fy, 0.0, r_ij.x * fy, 0.0, 0.0};
+        v_tally(nowned, owned, 2.0, v);
+      }
+      if (j < nlocal || tag[i] < tag[j]) {
+        contacts.push_back({molecule[i], molecule[j], fx, fy, x[i][0] + 0.5 * r_ij.x,
+                            x[i][1] + 0.5 * r_ij.y});
+        ncontacts += 1.0;
+        deepest = std::max(deepest, depth / (0.5 * (d_i + d_j)));
+      }
+    }
+  }
+  stats[0] = ncontacts;
+  stats[1] = nboundary;
+  stats[2] = deepest;
+}
+
+/* ----------------------------------------------------------------------
+   1: touching particle pairs, 2: boundary particles, 3: largest
+   penetration over d0 (all over the last step)
+------------------------------------------------------------------------- */
+
+double FixSPHGranContact::compute_vector(int n)
+{
+  double value;
+  MPI_Allreduce(&stats[n], &value, 1, MPI_DOUBLE, n == 2 ? MPI_MAX : MPI_SUM, world);
+  return value;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGranContact::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
+                                         int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < NBOUNDARY; c++) buf[m++] = boundary[list_[k]][c];
+  return m;
+}
+
+void FixSPHGranContact::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = buf[m++];
+}
+
+/* ----------------------------------------------------------------------
+   the boundary flags persist between re-detections and follow their atoms
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::grow_arrays(int nmax)
+{
+  memory->grow(boundary, nmax, NBOUNDARY, "sphgran/contact:boundary");
+  array_atom = boundary;
+}
+
+void FixSPHGranContact::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int c = 0; c < NBOUNDARY; c++) boundary[j][c] = boundary[i][c];
+}
+
+int FixSPHGranContact::pack_exchange(int i, double *buf)
+{
+  for (int c = 0; c < NBOUNDARY; c++) buf[c] = boundary[i][c];
+  return NBOUNDARY;
+}
+
+int FixSPHGranContact::unpack_exchange(int nlocal, double *buf)
+{
+  for (int c = 0; c < NBOUNDARY; c++) boundary[nlocal][c] = buf[c];
+  return NBOUNDARY;
+}
+
+double FixSPHGranContact::memory_usage()
+{
+  return (double) atom->nmax * NBOUNDARY * sizeof(double) +
+      (double) contacts.capacity() * sizeof(ParticleContact);
+}

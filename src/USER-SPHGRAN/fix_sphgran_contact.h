@@ -1,0 +1,68 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sphgran/contact,FixSPHGranContact);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SPHGRAN_CONTACT_H
+#define LMP_FIX_SPHGRAN_CONTACT_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Boundary particles from the colour function (Eq. 37-39) and the penalty
+// contact between boundary particles of different disks (Eq. 36, 40-43).
+class FixSPHGranContact : public Fix {
+ public:
+  FixSPHGranContact(class LAMMPS *, int, char **);
+  ~FixSPHGranContact() override;
+
+  int setmask() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  double memory_usage() override;
+
+  // one row per touching pair of SPH particles of the last step, each pair
+  // once over all ranks: disks, force on disk_j from disk_i, midpoint
+  struct ParticleContact {
+    tagint disk_i, disk_j;
+    double fx, fy, x, y;
+  };
+  const std::vector<ParticleContact> &particle_contacts() const { return contacts; }
+
+ private:
+  double threshold;        // colour below this marks a boundary particle
+  double cos_critical;     // cos of the critical angle of Eq. 41
+  double area_factor;      // contact length A_i per boundary particle, in d0
+  int every;               // steps between boundary re-detections
+  double **boundary;       // per atom: flag (0/1), outward normal x, y
+  class PairSPHGranElastic *pair;
+  class NeighList *list;
+  std::vector<ParticleContact> contacts;
+  double stats[3];         // particle contacts, boundary particles, largest penetration / d0
+  int detect_now;
+
+  void detect_boundary();
+  void update_normals();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,116 @@
+/* ----------------------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+------------------------------------------------------------------------- */
+
+#include "fix_sphgran_cyclic.h"
+
+#include "comm.h"
+#include "error.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ----------------------------------------------------------------------
+   fix ID group sphgran/cyclic amplitude A speed u hold T cycles N [delay t]
+------------------------------------------------------------------------- */
+
+FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), start_time(0.0)
+{
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  restart_global = 1;
+
+  bool have[4] = {false, false, false, false};
+  double delay = 0.0;
+  int iarg = 3;
+  while (iarg < narg) {
+    if (iarg + 1 >= narg) error->all(FLERR, "Fix sphgran/cyclic: keyword {} needs a value", arg[iarg]);
+    const char *key = arg[iarg];
+    if (strcmp(key, "amplitude") == 0) {
+      protocol.amplitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      have[0] = true;
+    } else if (strcmp(key, "speed") == 0) {
+      protocol.speed = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      have[1] = true;
+    } else if (strcmp(key, "hold") == 0) {
+      protocol.hold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      have[2] = true;
+    } else if (strcmp(key, "cycles") == 0) {
+      protocol.cycles = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      have[3] = true;
+    } else if (strcmp(key, "delay") == 0) {
+      delay = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    } else {
+      error->all(FLERR,
+                 "Unknown fix sphgran/cyclic keyword: {} (expected amplitude, speed, hold, "
+                 "cycles, delay)",
+                 key);
+    }
+    iarg += 2;
+  }
+  if (!(have[0] && have[1] && have[2] && have[3]))
+    error->all(FLERR, "Fix sphgran/cyclic needs amplitude, speed, hold and cycles, e.g. "
+                      "'amplitude 0.02 speed 0.1 hold 1e-3 cycles 10'");
+  if (protocol.amplitude <= 0.0 || protocol.speed <= 0.0)
+    error->all(FLERR, "Fix sphgran/cyclic: amplitude and speed must be > 0");
+  if (protocol.hold < 0.0 || delay < 0.0)
+    error->all(FLERR, "Fix sphgran/cyclic: hold and delay must be >= 0");
+  if (protocol.cycles < 1) error->all(FLERR, "Fix sphgran/cyclic: cycles must be >= 1");
+
+  start_time = update->atime + (update->ntimestep - update->atimestep) * update->dt + delay;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGranCyclic::setmask()
+{
+  return 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHGranCyclic::elapsed() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt - start_time;
+}
+
+// the inward wall travel
+double FixSPHGranCyclic::compute_scalar()
+{
+  return protocol.at(elapsed()).displacement;
+}
+
+// 1: inward travel, 2: its rate, 3: cycle (from 1; cycles+1 when done),
+// 4: stage (0 before, 1 compress, 2 hold, 3 expand, 4 hold, 5 done)
+double FixSPHGranCyclic::compute_vector(int n)
+{
+  const auto state = protocol.at(elapsed());
+  if (n == 0) return state.displacement;
+  if (n == 1) return state.velocity;
+  if (n == 2) return state.cycle;
+  return state.stage;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranCyclic::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&start_time, sizeof(double), 1, fp);
+  }
+}
+
+void FixSPHGranCyclic::restart(char *buf)
+{
+  memcpy(&start_time, buf, sizeof(double));
+}

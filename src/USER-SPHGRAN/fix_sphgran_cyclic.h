@@ -1,0 +1,41 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sphgran/cyclic,FixSPHGranCyclic);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SPHGRAN_CYCLIC_H
+#define LMP_FIX_SPHGRAN_CYCLIC_H
+
+#include "fix.h"
+#include "sphgran_protocol.h"
+
+namespace LAMMPS_NS {
+
+// The compress / hold / expand / hold waveform as global values that walls
+// (fix sphgran/wall) or moving regions of a DEM deck read as f_ID[n].
+class FixSPHGranCyclic : public Fix {
+ public:
+  FixSPHGranCyclic(class LAMMPS *, int, char **);
+
+  int setmask() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  SPHGRAN::CyclicProtocol protocol;
+  double start_time;    // simulation time at which the first cycle starts
+
+  double elapsed() const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,265 @@
+/* ----------------------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+   Equation numbers refer to Tayeb, Mao & Zhang, IMECE2016-67553.
+------------------------------------------------------------------------- */
+
+#include "fix_sphgran_wall.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "input.h"
+#include "modify.h"
+#include "pair_sphgran_elastic.h"
+#include "sphgran_contact.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace SPHGRAN;
+
+namespace {
+const char *const face_names[] = {"xlo", "xhi", "ylo", "yhi"};
+// unit normal pointing from each wall into the container
+const Vec2 inward[] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+}    // namespace
+
+/* ----------------------------------------------------------------------
+   fix ID group sphgran/wall face position [face position ...] [area A]
+   face = xlo, xhi, ylo, yhi; position = number or v_name (equal-style)
+------------------------------------------------------------------------- */
+
+FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), have_previous(0), area_factor(1.0), force_flag(0), pair(nullptr)
+{
+  vector_flag = 1;
+  size_vector = 2 * NFACES;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  for (int k = 0; k < NFACES; k++) {
+    active[k] = 0;
+    constant_position[k] = position[k] = previous[k] = speed[k] = 0.0;
+    variable_index[k] = -1;
+    wall_force[k] = wall_force_all[k] = 0.0;
+  }
+
+  int iarg = 3, nwalls = 0;
+  while (iarg < narg) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Fix sphgran/wall: {} needs a value (a position or v_name)", arg[iarg]);
+    int face = -1;
+    for (int k = 0; k < NFACES; k++)
+      if (strcmp(arg[iarg], face_names[k]) == 0) face = k;
+    if (face >= 0) {
+      if (active[face]) error->all(FLERR, "Fix sphgran/wall: wall {} given twice", arg[iarg]);
+      active[face] = 1;
+      nwalls++;
+      if (utils::strmatch(arg[iarg + 1], "^v_"))
+        variable_name[face] = arg[iarg + 1] + 2;
+      else
+        constant_position[face] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "area") == 0) {
+      area_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (area_factor <= 0.0)
+        error->all(FLERR, "Fix sphgran/wall: area (contact length per particle, in d0) must be > 0");
+    } else {
+      error->all(FLERR, "Unknown fix sphgran/wall keyword: {} (expected xlo, xhi, ylo, yhi, area)",
+                 arg[iarg]);
+    }
+    iarg += 2;
+  }
+  if (nwalls == 0) error->all(FLERR, "Fix sphgran/wall needs at least one of xlo, xhi, ylo, yhi");
+  if (domain->dimension != 2)
+    error->all(FLERR, "Fix sphgran/wall is two-dimensional: use 'dimension 2'");
+  if ((active[0] || active[1]) && domain->xperiodic)
+    error->all(FLERR, "Fix sphgran/wall: an x wall needs a non-periodic x boundary");
+  if ((active[2] || active[3]) && domain->yperiodic)
+    error->all(FLERR, "Fix sphgran/wall: a y wall needs a non-periodic y boundary");
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGranWall::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranWall::init()
+{
+  pair = dynamic_cast<PairSPHGranElastic *>(force->pair_match("^sphgran/elastic", 0));
+  if (!pair)
+    error->all(FLERR, "Fix sphgran/wall requires pair_style sphgran/elastic (its materials, "
+                      "kernels, densities and sound speeds)");
+  for (int k = 0; k < NFACES; k++) {
+    if (variable_name[k].empty()) continue;
+    variable_index[k] = input->variable->find(variable_name[k].c_str());
+    if (variable_index[k] < 0)
+      error->all(FLERR, "Fix sphgran/wall: variable {} for wall {} does not exist",
+                 variable_name[k], face_names[k]);
+    if (!input->variable->equalstyle(variable_index[k]))
+      error->all(FLERR, "Fix sphgran/wall: variable {} for wall {} must be equal-style",
+                 variable_name[k], face_names[k]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranWall::update_positions(bool first)
+{
+  modify->clearstep_compute();
+  for (int k = 0; k < NFACES; k++) {
+    if (!active[k]) continue;
+    position[k] = variable_index[k] >= 0 ? input->variable->compute_equal(variable_index[k])
+                                         : constant_position[k];
+    // the wall speed for the penetration rate, by a backward difference; a
+    // setup keeps the speed of the last step (or of the restart file)
+    if (first) {
+      if (!have_previous) speed[k] = 0.0;
+    } else {
+      speed[k] = (position[k] - previous[k]) / update->dt;
+    }
+    previous[k] = position[k];
+  }
+  modify->addstep_compute(update->ntimestep + 1);
+  have_previous = 1;
+}
+
+/* ----------------------------------------------------------------------
+   a wall outside the box, or one with particle centres behind it, is an error
+------------------------------------------------------------------------- */
+
+void FixSPHGranWall::check_placement()
+{
+  const double lo[2] = {domain->boxlo[0], domain->boxlo[1]};
+  const double hi[2] = {domain->boxhi[0], domain->boxhi[1]};
+  for (int k = 0; k < NFACES; k++) {
+    if (!active[k]) continue;
+    const int dim = k / 2;
+    if (position[k] < lo[dim] || position[k] > hi[dim])
+      error->all(FLERR, "Fix sphgran/wall: wall {} at {} is outside the box ({} to {}); place it "
+                        "inside",
+                 face_names[k], position[k], lo[dim], hi[dim]);
+  }
+  double **x = atom->x;
+  const int *mask = atom->mask;
+  tagint behind[NFACES] = {0, 0, 0, 0}, all_behind[NFACES];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < NFACES; k++) {
+      if (!active[k]) continue;
+      const double s = (x[i][k / 2] - position[k]) * (k % 2 == 0 ? 1.0 : -1.0);
+      if (s < 0.0 && atom->tag[i] > behind[k]) behind[k] = atom->tag[i];
+    }
+  }
+  MPI_Allreduce(behind, all_behind, NFACES, MPI_LMP_TAGINT, MPI_MAX, world);
+  for (int k = 0; k < NFACES; k++)
+    if (all_behind[k])
+      error->all(FLERR,
+                 "Fix sphgran/wall: wall {} at {} has particles behind it at step {} (atom {}); "
+                 "place walls outside the disks, or move them slower",
+                 face_names[k], position[k], update->ntimestep, all_behind[k]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranWall::setup(int vflag)
+{
+  update_positions(true);
+  check_placement();
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   the contact law of Eq. 36 and 42-43 between particle i and its mirror
+   image behind the wall: distance 2s, velocity mirrored about the moving
+   wall, a rigid counterface (E, rho c -> infinity)
+------------------------------------------------------------------------- */
+
+void FixSPHGranWall::post_force(int /*vflag*/)
+{
+  if (update->setupflag == 0) {
+    update_positions(false);
+    check_placement();
+  }
+  double **x = atom->x, **f = atom->f, **vest = atom->vest;
+  const int *mask = atom->mask, *type = atom->type;
+  force_flag = 0;
+  for (int k = 0; k < NFACES; k++) wall_force[k] = 0.0;
+
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int itype = type[i];
+    const double d0 = pair->particle_spacing(itype);
+    for (int k = 0; k < NFACES; k++) {
+      if (!active[k]) continue;
+      const Vec2 n_w = inward[k];
+      const double s = (x[i][0] - position[k] * std::fabs(n_w.x)) * n_w.x +
+          (x[i][1] - position[k] * std::fabs(n_w.y)) * n_w.y;
+      if (s >= 0.5 * d0) continue;
+      const Vec2 r_mirror = {-2.0 * s * n_w.x, -2.0 * s * n_w.y};
+      const Vec2 n_av = {-n_w.x, -n_w.y};
+      const Vec2 v_i = {vest[i][0], vest[i][1]};
+      const double relative_normal = dot(v_i, n_w) - speed[k] * (k % 2 == 0 ? 1.0 : -1.0);
+      const Vec2 v_mirror = {v_i.x - 2.0 * relative_normal * n_w.x,
+                             v_i.y - 2.0 * relative_normal * n_w.y};
+      const double depth = penetration(d0, d0, r_mirror, n_av);
+      const double rate = penetration_rate(v_i, v_mirror, n_av);
+      const Material &mat = pair->material(itype);
+      const PenaltyParameters penalty =
+          rigid_penalty_parameters(pair->density(i), pair->sound_speed(i), mat.E, d0);
+      const double traction = contact_traction(depth, rate, penalty);
+      if (traction <= 0.0) continue;
+      const double weight =
+          area_factor * d0 * pair->volume(i) * pair->kernel(itype, itype).value(2.0 * s);
+      const double push = traction * weight;
+      f[i][0] += push * n_w.x;
+      f[i][1] += push * n_w.y;
+      wall_force[k] += push;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   1-4: force on the xlo, xhi, ylo, yhi wall (N per unit thickness, > 0 when
+   pushed outward); 5-8: their positions
+------------------------------------------------------------------------- */
+
+double FixSPHGranWall::compute_vector(int n)
+{
+  if (n >= NFACES) return position[n - NFACES];
+  if (!force_flag) {
+    MPI_Allreduce(wall_force, wall_force_all, NFACES, MPI_DOUBLE, MPI_SUM, world);
+    force_flag = 1;
+  }
+  return wall_force_all[n];
+}
+
+/* ----------------------------------------------------------------------
+   positions and speeds of the last step continue a run from a restart file
+------------------------------------------------------------------------- */
+
+void FixSPHGranWall::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    const int size = 2 * NFACES * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(previous, sizeof(double), NFACES, fp);
+    fwrite(speed, sizeof(double), NFACES, fp);
+  }
+}
+
+void FixSPHGranWall::restart(char *buf)
+{
+  memcpy(previous, buf, NFACES * sizeof(double));
+  memcpy(speed, buf + NFACES * sizeof(double), NFACES * sizeof(double));
+  have_previous = 1;
+}

@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sphgran/wall,FixSPHGranWall);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SPHGRAN_WALL_H
+#define LMP_FIX_SPHGRAN_WALL_H
+
+#include "fix.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+// Rigid planar walls that push SPH particles through the contact law of
+// fix sphgran/contact (sphgran_contact.h), seen as a mirror particle.
+class FixSPHGranWall : public Fix {
+ public:
+  FixSPHGranWall(class LAMMPS *, int, char **);
+
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  static constexpr int NFACES = 4;    // xlo, xhi, ylo, yhi
+  int active[NFACES];
+  double constant_position[NFACES];
+  std::string variable_name[NFACES];
+  int variable_index[NFACES];
+  double position[NFACES], previous[NFACES], speed[NFACES];
+  int have_previous;
+  double area_factor;
+  double wall_force[NFACES], wall_force_all[NFACES];
+  int force_flag;
+  class PairSPHGranElastic *pair;
+
+  void update_positions(bool first);
+  void check_placement();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

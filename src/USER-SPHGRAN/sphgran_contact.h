@@ -1,0 +1,112 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+   The penalty contact law of Tayeb, Mao & Zhang, IMECE2016-67553, after
+   Seo & Min (2006): detection (Eq. 40), average normal (Eq. 41),
+   penetration and its rate (Eq. 42), penalty parameters (Eq. 36) and the
+   contact traction (Eq. 43). One law for disk-disk and disk-wall contact.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_SPHGRAN_CONTACT_H
+#define LMP_SPHGRAN_CONTACT_H
+
+#include <cmath>
+
+namespace SPHGRAN {
+
+struct Vec2 {
+  double x, y;
+};
+
+inline double dot(const Vec2 &a, const Vec2 &b) { return a.x * b.x + a.y * b.y; }
+
+// Eq. 40: particles of diameters d_i, d_j are candidates for contact when
+// their centres are closer than this.
+inline double contact_distance(double d_i, double d_j)
+{
+  const double larger_radius = 0.5 * (d_i > d_j ? d_i : d_j);
+  const double mean_diameter = 0.5 * (d_i + d_j);
+  return std::sqrt(larger_radius * larger_radius + mean_diameter * mean_diameter);
+}
+
+// Eq. 36: lambda_1 (N s / m^3, on the penetration rate) is the series
+// impedance of the two materials, lambda_2 (N / m^3, on the penetration) the
+// series modulus over the particle diameter d0.
+struct PenaltyParameters {
+  double rate = 0.0, stiffness = 0.0;
+};
+
+inline PenaltyParameters penalty_parameters(double rho_i, double c_i, double E_i, double rho_j,
+                                            double c_j, double E_j, double d0)
+{
+  const double impedance_i = rho_i * c_i, impedance_j = rho_j * c_j;
+  PenaltyParameters p;
+  p.rate = impedance_i * impedance_j / (impedance_i + impedance_j);
+  p.stiffness = E_i * E_j / ((E_i + E_j) * d0);
+  return p;
+}
+
+// The same against a rigid body (E_j, rho_j c_j -> infinity).
+inline PenaltyParameters rigid_penalty_parameters(double rho_i, double c_i, double E_i, double d0)
+{
+  PenaltyParameters p;
+  p.rate = rho_i * c_i;
+  p.stiffness = E_i / d0;
+  return p;
+}
+
+// Eq. 41, whose printed text is garbled. Reading: theta is the angle between
+// -n_i and n_j (both outward unit normals). Below the critical angle the
+// normal is whichever of n_i, -n_j and (n_i - n_j)/|n_i - n_j| gives the
+// largest projection of r_ij = x_j - x_i (the least penetration); at or above
+// it, the bisector (n_i - n_j)/|n_i - n_j|. All three point from i's side
+// to j's side. Returns false when the surfaces face the same way (n_i = n_j):
+// then they are not in contact.
+inline bool average_normal(const Vec2 &n_i, const Vec2 &n_j, const Vec2 &r_ij, double cos_critical,
+                           Vec2 &n_av)
+{
+  const Vec2 difference = {n_i.x - n_j.x, n_i.y - n_j.y};
+  const double length = std::sqrt(dot(difference, difference));
+  if (length < 1.0e-8) return false;
+  const Vec2 bisector = {difference.x / length, difference.y / length};
+  const double cos_theta = -dot(n_i, n_j);
+  if (cos_theta <= cos_critical) {
+    n_av = bisector;
+    return true;
+  }
+  const Vec2 minus_n_j = {-n_j.x, -n_j.y};
+  n_av = n_i;
+  double best = dot(r_ij, n_i);
+  if (dot(r_ij, minus_n_j) > best) {
+    n_av = minus_n_j;
+    best = dot(r_ij, minus_n_j);
+  }
+  if (dot(r_ij, bisector) > best) n_av = bisector;
+  return true;
+}
+
+// Eq. 42: penetration (positive when the particles overlap along n_av) and
+// its rate. Reading: the signed projection r_ij . n_av replaces |r_ij . n_av|,
+// so that the penetration keeps growing if a particle passes the other's
+// centre line instead of turning back.
+inline double penetration(double d_i, double d_j, const Vec2 &r_ij, const Vec2 &n_av)
+{
+  return 0.5 * (d_i + d_j) - dot(r_ij, n_av);
+}
+
+inline double penetration_rate(const Vec2 &v_i, const Vec2 &v_j, const Vec2 &n_av)
+{
+  return (v_i.x - v_j.x) * n_av.x + (v_i.y - v_j.y) * n_av.y;
+}
+
+// Eq. 43's traction lambda_1 dp/dt + lambda_2 p, repulsive only (reading:
+// the penalty does not pull separating surfaces together).
+inline double contact_traction(double penetration_depth, double rate, const PenaltyParameters &p)
+{
+  if (penetration_depth <= 0.0) return 0.0;
+  const double traction = p.rate * rate + p.stiffness * penetration_depth;
+  return traction > 0.0 ? traction : 0.0;
+}
+
+}    // namespace SPHGRAN
+
+#endif
