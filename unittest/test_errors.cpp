@@ -112,3 +112,37 @@ TEST(BadInput, FixKeywords)
   expect_error(scene, "fix int all sphgran/integrate cfl", "keyword cfl needs a value");
   expect_error(scene, "fix int all sphgran/integrate colour 1", "Unknown fix sphgran/integrate keyword: colour");
 }
+
+TEST(BadInput, ContactWallAndCyclic)
+{
+  auto scene = one_disk();
+  scene.push_back("fix int all sphgran/integrate");
+  expect_error(scene, "fix c all sphgran/contact threshold 1.5", "threshold must be in \\(0, 1\\)");
+  expect_error(scene, "fix c all sphgran/contact area -1", "area .* must be > 0");
+  expect_error(scene, "fix c all sphgran/contact every 0", "every must be >= 1");
+  expect_error(scene, "fix c all sphgran/contact critical_angle 200", "critical_angle must be in");
+  expect_error(scene, "fix c all sphgran/contact frobnicate 1", "Unknown fix sphgran/contact keyword");
+  expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
+  expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
+  expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");
+  expect_error(scene, "fix w all sphgran/wall xhi 0.005 xhi 0.006", "wall xhi given twice");
+  expect_error(scene, "fix w all sphgran/wall zlo 0", "Unknown fix sphgran/wall keyword: zlo");
+  // a wall through the disk, or outside the box, stops the run
+  expect_error(with(scene, {"fix w all sphgran/wall xhi 0.001"}), "run 0",
+               "wall xhi at 0.001 has particles behind it");
+  expect_error(with(scene, {"fix w all sphgran/wall xlo -0.5"}), "run 0", "outside the box");
+  expect_error(with(scene, {"fix w all sphgran/wall xhi v_nothing"}), "run 0",
+               "variable nothing for wall xhi does not exist");
+  // the contact styles need the SPH pair style
+  expect_error({"units si", "dimension 2", "atom_style sphgran",
+                "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box",
+                "create_atoms 1 single 0 0 0", "set atom 1 mol 1", "set atom 1 mass 1",
+                "pair_style zero 1e-3", "pair_coeff * *", "fix c all sphgran/contact"},
+               "run 0", "Fix sphgran/contact requires pair_style sphgran/elastic");
+  expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed 0.1", "needs amplitude, speed, hold and cycles");
+  expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed -1 hold 0 cycles 1", "amplitude and speed must be > 0");
+  expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed 1 hold 0 cycles 0", "cycles must be >= 1");
+  expect_error(scene, "compute cl all sphgran/contact/local", "Illegal compute sphgran/contact/local");
+  expect_error(with(scene, {"compute cl all sphgran/contact/local int", "dump d all local 1 /dev/null c_cl[1]"}),
+               "run 0", "int is not the ID of a fix sphgran/contact");
+}

@@ -4,10 +4,13 @@
 
 #include "sphgran_elastic.h"
 #include "sphgran_kernel.h"
+#include "sphgran_contact.h"
 #include "sphgran_material.h"
+#include "sphgran_protocol.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace SPHGRAN;
@@ -222,4 +225,87 @@ TEST(SignalSpeed, PlaneStrainPWave)
   const double c = signal_speed(1190.0 * 1190.0, 5.6e9, 11340.0);
   EXPECT_NEAR(c, std::sqrt(1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * 11340.0)), 1e-9);
   EXPECT_NEAR(c, 1440.6, 0.5);
+}
+
+// ---- contact law (Eq. 36, 40-43) and the cyclic protocol ----
+
+TEST(ContactLaw, DetectionDistanceAndPenaltyParameters)
+{
+  EXPECT_NEAR(contact_distance(1.0, 1.0), std::sqrt(0.25 + 1.0), 1e-15);    // Eq. 40
+  const PenaltyParameters p = penalty_parameters(11340, 1190, 16e9, 11340, 1190, 16e9, 6.7e-4);
+  EXPECT_NEAR(p.rate, 0.5 * 11340 * 1190, 1e-6);           // Eq. 36, equal impedances
+  EXPECT_NEAR(p.stiffness, 8e9 / 6.7e-4, 1e-3 * 8e9 / 6.7e-4);
+  const PenaltyParameters rigid = rigid_penalty_parameters(11340, 1190, 16e9, 6.7e-4);
+  EXPECT_DOUBLE_EQ(rigid.rate, 11340.0 * 1190.0);
+  EXPECT_DOUBLE_EQ(rigid.stiffness, 16e9 / 6.7e-4);
+}
+
+TEST(ContactLaw, AverageNormalOnFlatCurvedAndCornerContacts)
+{
+  const double cos_c = std::cos(70.0 * M_PI / 180.0);
+  Vec2 n;
+  // flat: opposite normals, j straight ahead: n_av = n_i
+  ASSERT_TRUE(average_normal({1, 0}, {-1, 0}, {0.9, 0.0}, cos_c, n));
+  EXPECT_NEAR(n.x, 1.0, 1e-15);
+  EXPECT_NEAR(n.y, 0.0, 1e-15);
+  // curved: normals 20 degrees apart, below the critical angle: the candidate
+  // with the largest projection of r_ij (least penetration)
+  const double a = 20.0 * M_PI / 180.0;
+  const Vec2 ni = {1, 0}, nj = {-std::cos(a), -std::sin(a)};
+  const Vec2 r = {0.9, 0.2};
+  ASSERT_TRUE(average_normal(ni, nj, r, cos_c, n));
+  const double best = std::max({dot(r, ni), dot(r, {-nj.x, -nj.y}),
+                                dot(r, {std::cos(a / 2), std::sin(a / 2)})});
+  EXPECT_NEAR(dot(r, n), best, 1e-12);
+  // corner: normals 90 degrees apart, above the critical angle: the bisector
+  ASSERT_TRUE(average_normal({1, 0}, {0, -1}, {0.5, 0.5}, cos_c, n));
+  EXPECT_NEAR(n.x, std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(n.y, std::sqrt(0.5), 1e-15);
+  // surfaces facing the same way are not in contact
+  EXPECT_FALSE(average_normal({1, 0}, {1, 0}, {0.5, 0.0}, cos_c, n));
+}
+
+TEST(ContactLaw, PenetrationAndRepulsiveTraction)
+{
+  const Vec2 n = {1, 0};
+  EXPECT_DOUBLE_EQ(penetration(1.0, 1.0, {0.9, 0.3}, n), 0.1);    // Eq. 42
+  EXPECT_DOUBLE_EQ(penetration_rate({1, 0}, {-1, 0}, n), 2.0);    // approaching
+  PenaltyParameters p;
+  p.rate = 2.0;
+  p.stiffness = 10.0;
+  EXPECT_DOUBLE_EQ(contact_traction(0.1, 2.0, p), 2.0 * 2.0 + 10.0 * 0.1);
+  EXPECT_EQ(contact_traction(-0.1, 2.0, p), 0.0);     // apart
+  EXPECT_EQ(contact_traction(0.1, -10.0, p), 0.0);    // no pull while separating
+}
+
+TEST(CyclicProtocol, CompressHoldExpandHold)
+{
+  CyclicProtocol c;
+  c.amplitude = 0.02;
+  c.speed = 0.1;
+  c.hold = 0.05;
+  c.cycles = 2;
+  EXPECT_DOUBLE_EQ(c.travel_time(), 0.2);
+  EXPECT_DOUBLE_EQ(c.period(), 0.5);
+  auto s = c.at(0.1);
+  EXPECT_EQ(s.stage, CyclicProtocol::COMPRESS);
+  EXPECT_NEAR(s.displacement, 0.01, 1e-15);
+  EXPECT_DOUBLE_EQ(s.velocity, 0.1);
+  s = c.at(0.22);
+  EXPECT_EQ(s.stage, CyclicProtocol::HOLD_COMPRESSED);
+  EXPECT_DOUBLE_EQ(s.displacement, 0.02);
+  s = c.at(0.35);
+  EXPECT_EQ(s.stage, CyclicProtocol::EXPAND);
+  EXPECT_NEAR(s.displacement, 0.01, 1e-12);
+  EXPECT_DOUBLE_EQ(s.velocity, -0.1);
+  s = c.at(0.48);
+  EXPECT_EQ(s.stage, CyclicProtocol::HOLD_EXPANDED);
+  EXPECT_EQ(s.cycle, 1);
+  s = c.at(0.6);
+  EXPECT_EQ(s.cycle, 2);
+  EXPECT_NEAR(s.displacement, 0.01, 1e-12);
+  s = c.at(1.0);
+  EXPECT_EQ(s.stage, CyclicProtocol::DONE);
+  EXPECT_EQ(s.displacement, 0.0);
+  EXPECT_EQ(c.at(-1.0).stage, CyclicProtocol::BEFORE);
 }

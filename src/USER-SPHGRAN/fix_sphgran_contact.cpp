@@ -221,7 +221,8 @@ void FixSPHGranContact::post_force(int vflag)
       if (traction <= 0.0) continue;
 
       // Eq. 43 weighs the traction by A_i W_ij V_j; the mean of the i and j
-      // weights gives one pair force, applied to both (momentum exact)
+      // weights gives one pair force along n_av, applied to both (linear
+      // momentum exact)
       const double w = pair->kernel(itype, jtype).value(std::sqrt(rsq));
       const double weight =
           0.5 * area_factor * (d_i * pair->volume(j) + d_j * pair->volume(i)) * w;

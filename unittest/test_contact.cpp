@@ -1,0 +1,270 @@
+// Contact between disks and with walls (issue: contact, walls, cyclic protocol).
+#include "sphgran_test.h"
+
+#include "fix.h"
+#include "modify.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+using namespace sphgran_test;
+
+namespace {
+
+constexpr double RADIUS = 3.026e-3;
+
+// per-atom column of a fix's per-atom array, by atom ID
+std::vector<double> fix_column(Lammps &lmp, const std::string &fix_id, int column)
+{
+  auto *fix = lmp.lmp->modify->get_fix_by_id(fix_id);
+  auto *atom = lmp.lmp->atom;
+  std::vector<double> local(atom->natoms, 0.0), all(atom->natoms, 0.0);
+  for (int i = 0; i < atom->nlocal; i++) local[atom->tag[i] - 1] = fix->array_atom[i][column];
+  MPI_Allreduce(local.data(), all.data(), (int) atom->natoms, MPI_DOUBLE, MPI_SUM, lmp.lmp->world);
+  return all;
+}
+
+// two lead disks on the x axis moving towards each other at +-speed, the
+// second offset by `offset` in y; their outlines are 0.4 mm apart
+std::vector<std::string> two_disks(double speed, double offset, int particles = 61)
+{
+  auto scene = disk_scene(particles, "");
+  const double half = RADIUS + 0.2e-3;
+  scene.insert(scene.end(),
+               {"create_atoms 0 single -" + std::to_string(half) + " 0 0 mol disk 1 rotate 0 0 0 1",
+                "create_atoms 0 single " + std::to_string(half) + " " + std::to_string(offset) +
+                    " 0 mol disk 2 rotate 0 0 0 1",
+                "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+                "group a molecule 1", "group b molecule 2",
+                "velocity a set " + std::to_string(speed) + " 0 NULL",
+                "velocity b set -" + std::to_string(speed) + " 0 NULL"});
+  return scene;
+}
+
+struct Motion {
+  double px, py, lz, vax, vbx;
+};
+
+Motion motion(Lammps &lmp)
+{
+  const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+  const auto vx = lmp.gather(Lammps::VX), vy = lmp.gather(Lammps::VY);
+  const auto m = lmp.gather(Lammps::MASS);
+  Motion s{0, 0, 0, 0, 0};
+  for (size_t i = 0; i < x.size(); i++) {
+    s.px += m[i] * vx[i];
+    s.py += m[i] * vy[i];
+    s.lz += m[i] * (x[i] * vy[i] - y[i] * vx[i]);
+  }
+  s.vax = lmp.equal("vcm(a,x)");
+  s.vbx = lmp.equal("vcm(b,x)");
+  return s;
+}
+
+// the smallest distance between particles of different disks, over d0
+double closest_approach(Lammps &lmp, double d0)
+{
+  const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+  const size_t half = x.size() / 2;    // atoms 1..N are disk 1, N+1..2N disk 2
+  double closest = 1e30;
+  for (size_t i = 0; i < half; i++)
+    for (size_t j = half; j < x.size(); j++)
+      closest = std::min(closest, std::hypot(x[i] - x[j], y[i] - y[j]));
+  return closest / d0;
+}
+
+}    // namespace
+
+// Eq. 37-39 on a resting disk: exactly the outer ring is boundary, with
+// normals within a few degrees of radial.
+TEST(Boundary, OuterRingOfARestingDisk)
+{
+  for (int particles : {19, 37, 61, 91}) {
+    Lammps lmp;
+    lmp.cmds(disk_scene(particles, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact", "run 0"});
+    const auto flag = fix_column(lmp, "contact", 0);
+    const auto nx = fix_column(lmp, "contact", 1), ny = fix_column(lmp, "contact", 2);
+    const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+    int rings = 0;
+    while (1 + 3 * rings * (rings + 1) < particles) rings++;
+    const int first_outer = 1 + 3 * (rings - 1) * rings;    // index of the outer ring's first particle
+    double worst_angle = 0.0;
+    for (int i = 0; i < particles; i++) {
+      EXPECT_EQ(flag[i], i >= first_outer ? 1.0 : 0.0) << particles << " particles, atom " << i + 1;
+      if (i < first_outer) continue;
+      const double radial = std::atan2(y[i], x[i]), normal = std::atan2(ny[i], nx[i]);
+      double difference = std::fabs(std::remainder(normal - radial, 2.0 * M_PI));
+      worst_angle = std::max(worst_angle, difference * 180.0 / M_PI);
+    }
+    EXPECT_LT(worst_angle, 5.0) << particles << " particles";
+  }
+}
+
+// Head-on: linear momentum exact, the disks bounce without interpenetrating.
+TEST(Collision, HeadOnConservesMomentumAndBounces)
+{
+  Lammps lmp;
+  lmp.cmds(two_disks(1.0, 0.0));
+  lmp.cmd("run 0");
+  const Motion before = motion(lmp);
+  double closest = 1e30;
+  for (int k = 0; k < 30; k++) {
+    lmp.cmd("run 100 pre no post no");
+    closest = std::min(closest, closest_approach(lmp, ring_spacing(61, RADIUS)));
+  }
+  const Motion after = motion(lmp);
+  const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
+  EXPECT_NEAR(after.px, before.px, 1e-12 * scale);
+  EXPECT_NEAR(after.py, before.py, 1e-12 * scale);
+  EXPECT_LT(after.vax, 0.0);    // rebounded
+  EXPECT_GT(after.vbx, 0.0);
+  const double restitution = (after.vbx - after.vax) / (before.vax - before.vbx);
+  EXPECT_GT(restitution, 0.5);
+  EXPECT_LE(restitution, 1.0);
+  // no particle of one disk comes closer than half a particle diameter to one of the other
+  EXPECT_GT(closest, 0.5);
+  ::testing::Test::RecordProperty("restitution_1mps", as_text(restitution));
+  ::testing::Test::RecordProperty("closest_approach_over_d0", as_text(closest));
+}
+
+// Oblique: linear momentum exact and the disks deflect. Known defects of the
+// contact law as read (doc/fix_sphgran_contact.rst), measured here and not
+// asserted: the total angular momentum and the energy are not conserved
+// (the pair force acts along the particles' normal at two different points,
+// and its magnitude depends on the lateral offset of the pair).
+TEST(Collision, ObliqueConservesLinearMomentum)
+{
+  Lammps lmp;
+  lmp.cmds(two_disks(1.0, 0.4 * RADIUS));
+  lmp.cmds({"compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
+            "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
+            "thermo_style custom step v_etot", "run 0"});
+  const Motion before = motion(lmp);
+  const double energy_before = lmp.equal("v_etot");
+  lmp.cmd("run 5000");
+  const Motion after = motion(lmp);
+  const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
+  EXPECT_NEAR(after.px, before.px, 1e-12 * scale);
+  EXPECT_NEAR(after.py, before.py, 1e-12 * scale);
+  EXPECT_GT(std::fabs(lmp.equal("vcm(a,y)")), 0.01);    // deflected
+  EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0);             // and apart again
+  ::testing::Test::RecordProperty("angular_momentum_relative_change",
+                                  as_text((after.lz - before.lz) / before.lz));
+  ::testing::Test::RecordProperty("energy_relative_change",
+                                  as_text(lmp.equal("v_etot") / energy_before - 1.0));
+}
+
+// A disk thrown at a wall: it bounces, no particle passes the wall, and
+// its momentum change equals the impulse of the wall force.
+TEST(Wall, NormalImpactBalancesTheWallImpulse)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, ""));
+  const double wall = RADIUS + 0.1e-3;
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+            "fix wall all sphgran/wall xhi " + std::to_string(wall), "velocity all set 2.0 0 NULL",
+            "fix impulse all ave/time 1 1 1 f_wall[2] ave running", "run 0"});
+  const double p0 = lmp.equal("mass(all)*vcm(all,x)");
+  double rightmost = -1.0;
+  for (int k = 0; k < 20; k++) {
+    lmp.cmd("run 100 pre no post no");
+    rightmost = std::max(rightmost, lmp.equal("bound(all,xmax)"));
+  }
+  const double p1 = lmp.equal("mass(all)*vcm(all,x)");
+  // the running average has 2001 samples: steps 0 to 2000
+  const double impulse = lmp.equal("f_impulse") * 2001 * 1e-7;
+  EXPECT_LT(p1, 0.0);
+  EXPECT_NEAR(p1 - p0, -impulse, 1e-9 * std::fabs(p0));
+  EXPECT_LT(rightmost, wall);
+  ::testing::Test::RecordProperty("wall_restitution", as_text(-p1 / p0));
+}
+
+// Disks on two ranks collide exactly as on one.
+TEST(Collision, OneRankAndTwoRanksAgree)
+{
+  int me, nprocs;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  auto scene = two_disks(1.0, 0.3 * RADIUS);
+  std::vector<double> serial;
+  if (me == 0) {
+    Lammps lmp(MPI_COMM_SELF);
+    lmp.cmds(scene);
+    lmp.cmd("run 1500");
+    for (auto f : {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY}) {
+      const auto v = lmp.gather(f);
+      serial.insert(serial.end(), v.begin(), v.end());
+    }
+  }
+  int n = (int) serial.size();
+  MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  serial.resize(n);
+  MPI_Bcast(serial.data(), n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+
+  scene.insert(scene.begin() + 4, "processors 2 1 1");
+  Lammps lmp(MPI_COMM_WORLD);
+  lmp.cmds(scene);
+  lmp.cmd("run 1500");
+  EXPECT_GT(lmp.equal("f_contact[1]") + 0.0, -1.0);
+  std::vector<double> parallel;
+  for (auto f : {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY}) {
+    const auto v = lmp.gather(f);
+    parallel.insert(parallel.end(), v.begin(), v.end());
+  }
+  const size_t natoms = parallel.size() / 4;
+  double worst = 0.0;
+  for (size_t f = 0; f < 4; f++) {
+    double scale = 0.0, diff = 0.0;
+    for (size_t i = f * natoms; i < (f + 1) * natoms; i++) {
+      scale = std::max(scale, std::fabs(serial[i]));
+      diff = std::max(diff, std::fabs(serial[i] - parallel[i]));
+    }
+    worst = std::max(worst, diff / scale);
+  }
+  EXPECT_LT(worst, 1e-10);
+  ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference", as_text(worst));
+}
+
+// The cyclic waveform drives a wall through a variable and continues across
+// a restart file as if the run had not stopped.
+TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
+{
+  const std::string file = "sphgran_cyclic_test.bin";
+  const std::vector<std::string> protocol = {
+      "fix cyc all sphgran/cyclic amplitude 1e-4 speed 5 hold 1e-5 cycles 2",
+      "variable xhi equal 0.0031-f_cyc[1]", "fix wall all sphgran/wall xhi v_xhi"};
+  double continued_position, continued_force, restarted_position, restarted_force;
+  {
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
+    lmp.cmds(protocol);
+    lmp.cmds({"run 150", "write_restart " + file, "run 100"});
+    // 250 steps of 1e-7 s: compressing for 2e-5 s, then holding
+    EXPECT_NEAR(lmp.equal("f_cyc[1]"), 1e-4, 1e-12);
+    EXPECT_EQ(lmp.equal("f_cyc[4]"), 2.0);
+    EXPECT_GT(lmp.equal("f_wall[2]"), 0.0);
+    continued_position = lmp.equal("f_wall[6]");
+    continued_force = lmp.equal("f_wall[2]");
+  }
+  {
+    Lammps lmp;
+    lmp.cmds({"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
+              "fix contact all sphgran/contact"});
+    lmp.cmds(protocol);
+    lmp.cmd("run 100");
+    restarted_position = lmp.equal("f_wall[6]");
+    restarted_force = lmp.equal("f_wall[2]");
+  }
+  EXPECT_DOUBLE_EQ(restarted_position, continued_position);
+  EXPECT_NEAR(restarted_force, continued_force, 1e-9 * std::fabs(continued_force) + 1e-12);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) std::remove(file.c_str());
+}
