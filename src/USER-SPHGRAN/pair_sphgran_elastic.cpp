@@ -465,7 +465,7 @@ void PairSPHGranElastic::compute_gradients()
       const int pair_index = itype * ntp1 + jtype;
       double w, dw_over_r;
       kernels[pair_index].evaluate(sqrt(rsq), w, dw_over_r);
-      pairs_out[npairs++] = {j, pair_index, dx, dy, w, dw_over_r};
+      pairs_out[npairs++] = {j, pair_index, w, dw_over_r};
       const double gx = dw_over_r * dx, gy = dw_over_r * dy;    // grad_i W_ij
       const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
       const double mj = pj.mass, rhoj = pj.rho, vol_j = pj.volume;
@@ -629,18 +629,18 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
     const int i = ilist[ii];
     const double *ti = stress_terms + NSTRESS * i;
     const Particle &pi = particles[i];
-    const double vxi = pi.vx, vyi = pi.vy, mi = pi.mass;
+    const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy, mi = pi.mass;
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
 
     for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
       const KernelPair &pair = kernel_pairs[p];
       const int j = pair.j;
       const int pair_index = pair.pair_index;
-      const double dx = pair.dx, dy = pair.dy, w = pair.w;
+      const Particle &pj = particles[j];
+      const double dx = xi - pj.x, dy = yi - pj.y, w = pair.w;
       const double rsq = dx * dx + dy * dy;
       const double gx = pair.dw_over_r * dx, gy = pair.dw_over_r * dy;
       const double *tj = stress_terms + NSTRESS * j;
-      const Particle &pj = particles[j];
       const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
       const double mj = pj.mass;
 

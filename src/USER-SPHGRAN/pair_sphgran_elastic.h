@@ -102,10 +102,10 @@ class PairSPHGranElastic : public Pair {
   };
   Particle *particles;
   // the pairs of the same disk within the kernel support, found in pass 1
-  // and walked again in pass 2, so that pass 2 needs no distances or kernels
+  // and walked again in pass 2, so that pass 2 evaluates no kernels
   struct KernelPair {
     int j, pair_index;
-    double dx, dy, w, dw_over_r;
+    double w, dw_over_r;
   };
   std::vector<KernelPair> kernel_pairs;
   std::vector<int> first_pair;    // per ilist entry, and one past the end
