@@ -130,31 +130,52 @@ TEST(Collision, HeadOnConservesMomentumAndBounces)
   ::testing::Test::RecordProperty("closest_approach_over_d0", as_text(closest));
 }
 
-// Oblique: linear momentum exact and the disks deflect. Known defects of the
-// contact law as read (doc/fix_sphgran_contact.rst), measured here and not
-// asserted: the total angular momentum and the energy are not conserved
-// (the pair force acts along the particles' normal at two different points,
-// and its magnitude depends on the lateral offset of the pair).
-TEST(Collision, ObliqueConservesLinearMomentum)
+// Oblique (offset 0.4 R, 1 m/s): linear momentum exact at any resolution.
+// The pair forces act along the particles' normals at two points, so the
+// total angular momentum is not conserved, and the discrete rim limits how
+// well the contact normal is resolved. With 127 particles per disk the
+// collision dissipates energy and deflects the disks as frictionless circles
+// with the measured restitution would (within 15%); with 61 (a 24-particle
+// rim) it does neither: measured, in doc/fix_sphgran_contact.rst.
+TEST(Collision, ObliqueConservesLinearMomentumAndDeflectsAtFineResolution)
 {
-  Lammps lmp;
-  lmp.cmds(two_disks(1.0, 0.4 * RADIUS));
-  lmp.cmds({"compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
-            "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
-            "thermo_style custom step v_etot", "run 0"});
-  const Motion before = motion(lmp);
-  const double energy_before = lmp.equal("v_etot");
-  lmp.cmd("run 5000");
-  const Motion after = motion(lmp);
-  const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
-  EXPECT_NEAR(after.px, before.px, 1e-12 * scale);
-  EXPECT_NEAR(after.py, before.py, 1e-12 * scale);
-  EXPECT_GT(std::fabs(lmp.equal("vcm(a,y)")), 0.01);    // deflected
-  EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0);             // and apart again
-  ::testing::Test::RecordProperty("angular_momentum_relative_change",
-                                  as_text((after.lz - before.lz) / before.lz));
-  ::testing::Test::RecordProperty("energy_relative_change",
-                                  as_text(lmp.equal("v_etot") / energy_before - 1.0));
+  for (int particles : {61, 127}) {
+    Lammps lmp;
+    lmp.cmds(two_disks(1.0, 0.4 * RADIUS, particles));
+    lmp.cmds({"timestep 5e-8", "compute ke all ke", "compute e all property/atom esph",
+              "variable me atom mass*c_e", "compute ie all reduce sum v_me",
+              "variable etot equal c_ke+c_ie", "thermo_style custom step v_etot", "run 0"});
+    const Motion before = motion(lmp);
+    const double energy_before = lmp.equal("v_etot");
+    lmp.cmd("run 12000");
+    const Motion after = motion(lmp);
+    const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
+    EXPECT_NEAR(after.px, before.px, 1e-12 * scale) << particles;
+    EXPECT_NEAR(after.py, before.py, 1e-12 * scale) << particles;
+    EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0) << particles;    // apart again
+
+    // frictionless equal circles: the normal relative velocity reverses with
+    // restitution e, the tangential one is kept
+    const double half = RADIUS + 0.2e-3, offset = 0.4 * RADIUS;
+    const double angle = std::atan2(offset, 2.0 * half);    // line of centres
+    const double normal_speed = 2.0 * std::cos(angle);
+    const double vay = lmp.equal("vcm(a,y)");
+    const double relative_x = after.vbx - after.vax;
+    const double restitution = (relative_x + 2.0 * std::sin(angle) * std::sin(angle)) /
+        (normal_speed * std::cos(angle));
+    const double ideal_vay = -0.5 * (1.0 + restitution) * normal_speed * std::sin(angle);
+    const double energy_change = lmp.equal("v_etot") / energy_before - 1.0;
+    const std::string tag = std::to_string(particles);
+    ::testing::Test::RecordProperty("deflection_over_ideal_" + tag, as_text(vay / ideal_vay));
+    ::testing::Test::RecordProperty("restitution_" + tag, as_text(restitution));
+    ::testing::Test::RecordProperty("energy_relative_change_" + tag, as_text(energy_change));
+    ::testing::Test::RecordProperty("angular_momentum_relative_change_" + tag,
+                                    as_text((after.lz - before.lz) / before.lz));
+    if (particles == 127) {
+      EXPECT_LT(energy_change, 0.0);
+      EXPECT_NEAR(vay / ideal_vay, 1.0, 0.15);
+    }
+  }
 }
 
 // A disk thrown at a wall: it bounces, no particle passes the wall, and
