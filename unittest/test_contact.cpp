@@ -1,6 +1,9 @@
 // Contact between disks and with walls (issue: contact, walls, cyclic protocol).
 #include "sphgran_test.h"
 
+#include "sphgran_kernel.h"
+#include "sphgran_material.h"
+
 #include "fix.h"
 #include "modify.h"
 
@@ -288,4 +291,79 @@ TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (me == 0) std::remove(file.c_str());
+}
+
+// Brazilian test (examples/brazilian): a disk squeezed between two walls has
+// centre stresses +2F/(pi D) across and -6F/(pi D) along the load line. The
+// SPH estimate (Shepard interpolation at the centre of time-averaged particle
+// stresses) approaches them as the disk resolution grows.
+namespace {
+struct CentreErrors {
+  double force_balance, error_xx, error_yy;
+};
+
+CentreErrors brazilian(int particles)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(particles, "", 0.006));
+  int rings = 0;
+  while (1 + 3 * rings * (rings + 1) < particles) rings++;
+  const double dp = ring_spacing(particles, RADIUS), spacing = 60.0 / rings;
+  const double turn = std::fmod(90.0 - spacing / 2.0, spacing);
+  const double top = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
+  const int steps = 7000, tail = 2800;
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
+            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+            "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
+            "variable top equal " + std::to_string(top) + "-v_travel", "variable bottom equal -v_top",
+            "fix walls all sphgran/wall ylo v_bottom yhi v_top",
+            "compute state all property/atom rho esph sxx syy",
+            "fix state all ave/atom 1 " + std::to_string(tail) + " " + std::to_string(steps) +
+                " c_state[1] c_state[2] c_state[3] c_state[4]",
+            "fix force all ave/time 1 " + std::to_string(tail) + " " + std::to_string(steps) +
+                " f_walls[3] f_walls[4]",
+            "run " + std::to_string(steps)});
+  const double f_bottom = lmp.equal("f_force[1]"), f_top = lmp.equal("f_force[2]");
+  const double force = 0.5 * (f_bottom + f_top);
+
+  auto *fix = lmp.lmp->modify->get_fix_by_id("state");
+  const SPHGRAN::Material lead = [] {
+    SPHGRAN::Material m;
+    m.rho0 = 11340;
+    m.c0 = 1190;
+    m.S = 1.8;
+    m.Gamma = 2.0;
+    m.G = 5.6e9;
+    m.E = 16e9;
+    return m;
+  }();
+  const SPHGRAN::MieGrueneisen eos(lead);
+  const SPHGRAN::CubicSpline2D kernel(1.5 * dp);
+  double sums[3] = {0.0, 0.0, 0.0}, all[3];
+  auto *atom = lmp.lmp->atom;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double *s = fix->array_atom[i];
+    const double w = atom->rmass[i] / s[0] * kernel.value(std::hypot(atom->x[i][0], atom->x[i][1]));
+    const double p = eos.pressure(s[0], s[1]);
+    sums[0] += w * (s[2] - p);
+    sums[1] += w * (s[3] - p);
+    sums[2] += w;
+  }
+  MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  const double diameter = 2.0 * RADIUS;
+  return {f_top / f_bottom - 1.0, (all[0] / all[2]) / (2 * force / (M_PI * diameter)) - 1.0,
+          (all[1] / all[2]) / (-6 * force / (M_PI * diameter)) - 1.0};
+}
+}    // namespace
+
+TEST(Wall, BrazilianCentreStressesConverge)
+{
+  const CentreErrors coarse = brazilian(19), fine = brazilian(61);
+  EXPECT_NEAR(fine.force_balance, 0.0, 1e-6);
+  EXPECT_LT(std::fabs(fine.error_xx), std::fabs(coarse.error_xx));
+  EXPECT_LT(std::fabs(fine.error_yy), std::fabs(coarse.error_yy));
+  ::testing::Test::RecordProperty("error_xx_19", as_text(coarse.error_xx));
+  ::testing::Test::RecordProperty("error_yy_19", as_text(coarse.error_yy));
+  ::testing::Test::RecordProperty("error_xx_61", as_text(fine.error_xx));
+  ::testing::Test::RecordProperty("error_yy_61", as_text(fine.error_yy));
 }
