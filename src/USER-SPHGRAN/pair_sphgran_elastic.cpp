@@ -486,11 +486,6 @@ void PairSPHGranElastic::compute_gradients()
       si[CORR_YY] += vol_j * cyy;
       si[XSPH_X] -= mj * xsph_w * dvx;
       si[XSPH_Y] -= mj * xsph_w * dvy;
-      if (colour_flag) {
-        si[COLOUR] += vol_j * w;
-        si[COLOUR_X] += vol_j * gx;
-        si[COLOUR_Y] += vol_j * gy;
-      }
 
       if (newton_pair || j < nlocal) {
         double *sj = gradient_sums + NGRADIENT * j;
@@ -504,17 +499,51 @@ void PairSPHGranElastic::compute_gradients()
         sj[CORR_YY] += vol_i * cyy;
         sj[XSPH_X] += mi * xsph_w * dvx;
         sj[XSPH_Y] += mi * xsph_w * dvy;
-        if (colour_flag) {
-          sj[COLOUR] += vol_i * w;
-          sj[COLOUR_X] -= vol_i * gx;
-          sj[COLOUR_Y] -= vol_i * gy;
-        }
       }
     }
     double *sums_i = gradient_sums + NGRADIENT * i;
     for (int c = 0; c < NGRADIENT; c++) sums_i[c] += si[c];
   }
   first_pair[inum] = npairs;
+  if (colour_flag) compute_colour();
+}
+
+/* ----------------------------------------------------------------------
+   colour function (Eq. 37) and its gradient (Eq. 39) from the pairs of
+   pass 1; a loop of its own keeps pass 1's sums in registers
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute_colour()
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const Particle &pi = particles[i];
+    double value = 0.0, gradient_x = 0.0, gradient_y = 0.0;
+    for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
+      const KernelPair &pair = kernel_pairs[p];
+      const int j = pair.j;
+      const Particle &pj = particles[j];
+      const double gx = pair.dw_over_r * (pi.x - pj.x), gy = pair.dw_over_r * (pi.y - pj.y);
+      value += pj.volume * pair.w;
+      gradient_x += pj.volume * gx;
+      gradient_y += pj.volume * gy;
+      if (newton_pair || j < nlocal) {
+        double *sj = gradient_sums + NGRADIENT * j;
+        sj[COLOUR] += pi.volume * pair.w;
+        sj[COLOUR_X] -= pi.volume * gx;
+        sj[COLOUR_Y] -= pi.volume * gy;
+      }
+    }
+    double *si = gradient_sums + NGRADIENT * i;
+    si[COLOUR] += value;
+    si[COLOUR_X] += gradient_x;
+    si[COLOUR_Y] += gradient_y;
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -122,6 +122,7 @@ class PairSPHGranElastic : public Pair {
   void allocate();
   void grow_scratch();
   void compute_gradients();
+  void compute_colour();
   void update_particles();
   void compute_forces(int, int);
   void set_reference_density();
