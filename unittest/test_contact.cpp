@@ -367,3 +367,28 @@ TEST(Wall, BrazilianCentreStressesConverge)
   ::testing::Test::RecordProperty("error_xx_61", as_text(fine.error_xx));
   ::testing::Test::RecordProperty("error_yy_61", as_text(fine.error_yy));
 }
+
+// Two colliding disks make one disk contact: Z = 1, both rattlers.
+TEST(Coordination, TwoTouchingDisks)
+{
+  Lammps lmp;
+  lmp.cmds(two_disks(1.0, 0.0));
+  lmp.cmds({"compute z all sphgran/coord contact", "compute cl all sphgran/contact/local contact",
+            "compute nrows all reduce sum c_cl[1] inputs local", "thermo_style custom step c_z[4] c_nrows",
+            "run 0"});
+  EXPECT_EQ(lmp.equal("c_z[4]"), 0.0);
+  EXPECT_EQ(lmp.equal("c_z[1]"), 0.0);
+  bool touched = false;
+  for (int k = 0; k < 40 && !touched; k++) {
+    lmp.cmd("run 100 pre no post no");
+    if (lmp.equal("f_contact[1]") > 0.0) {
+      touched = true;
+      EXPECT_EQ(lmp.equal("c_z[4]"), 1.0);
+      EXPECT_DOUBLE_EQ(lmp.equal("c_z[1]"), 1.0);
+      EXPECT_EQ(lmp.equal("c_z[2]"), 0.0);
+      EXPECT_EQ(lmp.equal("c_z[3]"), 1.0);
+      EXPECT_EQ(lmp.equal("c_nrows"), 1.0);    // disk IDs 1: the one row is (1, 2)
+    }
+  }
+  EXPECT_TRUE(touched);
+}

@@ -5,6 +5,7 @@
 #include "sphgran_elastic.h"
 #include "sphgran_kernel.h"
 #include "sphgran_contact.h"
+#include "sphgran_coordination.h"
 #include "sphgran_material.h"
 #include "sphgran_protocol.h"
 
@@ -308,4 +309,31 @@ TEST(CyclicProtocol, CompressHoldExpandHold)
   EXPECT_EQ(s.stage, CyclicProtocol::DONE);
   EXPECT_EQ(s.displacement, 0.0);
   EXPECT_EQ(c.at(-1.0).stage, CyclicProtocol::BEFORE);
+}
+
+TEST(Coordination, RattlersRemovedIteratively)
+{
+  // a ring of four disks: everyone has 2 < 3 contacts, all rattlers
+  auto z = coordination(4, {{0, 1}, {1, 2}, {2, 3}, {3, 0}}, 3);
+  EXPECT_DOUBLE_EQ(z.mean, 2.0);
+  EXPECT_DOUBLE_EQ(z.rattler_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 0.0);
+  // a hexagonal cluster of 7 (the centre touches 6, each outer disk 3) plus
+  // one disk hanging on an outer one: only that disk is a rattler
+  std::vector<std::pair<int, int>> c;
+  for (int k = 1; k <= 6; k++) {
+    c.emplace_back(0, k);
+    c.emplace_back(k, k % 6 + 1);
+  }
+  c.emplace_back(1, 7);
+  z = coordination(8, c, 3);
+  EXPECT_DOUBLE_EQ(z.contacts, 13.0);
+  EXPECT_DOUBLE_EQ(z.mean, 26.0 / 8.0);
+  EXPECT_DOUBLE_EQ(z.rattler_fraction, 1.0 / 8.0);
+  EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 24.0 / 7.0);
+  // a chain hanging on the cluster is peeled off disk by disk
+  c.emplace_back(7, 8);
+  z = coordination(9, c, 3);
+  EXPECT_DOUBLE_EQ(z.rattler_fraction, 2.0 / 9.0);
+  EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 24.0 / 7.0);
 }

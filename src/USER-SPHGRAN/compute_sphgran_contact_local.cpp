@@ -15,15 +15,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <utility>
 #include <vector>
 
 using namespace LAMMPS_NS;
 
 namespace {
 enum { DISK_I = 0, DISK_J, FORCE_X, FORCE_Y, POINT_X, POINT_Y, BRANCH_X, BRANCH_Y, NCOLUMNS };
-constexpr int NRECORD = 6;    // disk_i, disk_j, fx, fy, x, y of one particle contact
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -88,27 +85,7 @@ void ComputeSPHGranContactLocal::disk_centres(int ndisks, double *centres)
 void ComputeSPHGranContactLocal::compute_local()
 {
   invoked_local = update->ntimestep;
-  const auto &particle_contacts = contact->particle_contacts();
-
-  std::vector<double> mine;
-  mine.reserve(NRECORD * particle_contacts.size());
-  for (const auto &c : particle_contacts) {
-    const bool swap = c.disk_i > c.disk_j;
-    mine.insert(mine.end(), {(double) (swap ? c.disk_j : c.disk_i), (double) (swap ? c.disk_i : c.disk_j),
-                             swap ? -c.fx : c.fx, swap ? -c.fy : c.fy, c.x, c.y});
-  }
-  const int nmine = (int) mine.size();
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int total = 0;
-  if (comm->me == 0)
-    for (int p = 0; p < comm->nprocs; p++) {
-      offsets[p] = total;
-      total += counts[p];
-    }
-  std::vector<double> all(comm->me == 0 ? std::max(total, 1) : 1);
-  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, world);
+  const auto contacts = contact->disk_contacts();
 
   tagint ndisks_local = 0, ndisks = 0;
   for (int i = 0; i < atom->nlocal; i++) ndisks_local = std::max(ndisks_local, atom->molecule[i]);
@@ -117,37 +94,21 @@ void ComputeSPHGranContactLocal::compute_local()
   disk_centres((int) ndisks, centres.data());
 
   size_local_rows = 0;
-  if (comm->me != 0) return;
-
-  // per disk pair: force, and the force-weighted sum of the contact points
-  std::map<std::pair<tagint, tagint>, std::vector<double>> pairs;
-  for (int r = 0; r < total; r += NRECORD) {
-    const double *rec = &all[r];
-    auto &sum = pairs[{(tagint) rec[0], (tagint) rec[1]}];
-    if (sum.empty()) sum.assign(5, 0.0);
-    const double weight = std::sqrt(rec[2] * rec[2] + rec[3] * rec[3]);
-    sum[0] += rec[2];
-    sum[1] += rec[3];
-    sum[2] += weight * rec[4];
-    sum[3] += weight * rec[5];
-    sum[4] += weight;
-  }
-  if ((int) pairs.size() > nmax_rows) {
-    nmax_rows = (int) pairs.size();
+  if ((int) contacts.size() > nmax_rows) {
+    nmax_rows = (int) contacts.size();
     memory->destroy(rows);
     memory->create(rows, nmax_rows, NCOLUMNS, "sphgran/contact/local:rows");
   }
-  for (const auto &entry : pairs) {
+  for (const auto &c : contacts) {
     double *row = rows[size_local_rows++];
-    const tagint a = entry.first.first, b = entry.first.second;
-    const auto &sum = entry.second;
-    row[DISK_I] = a;
-    row[DISK_J] = b;
-    row[FORCE_X] = sum[0];
-    row[FORCE_Y] = sum[1];
-    row[POINT_X] = sum[2] / sum[4];
-    row[POINT_Y] = sum[3] / sum[4];
-    double branch[3] = {centres[3 * b] - centres[3 * a], centres[3 * b + 1] - centres[3 * a + 1], 0.0};
+    row[DISK_I] = c.a;
+    row[DISK_J] = c.b;
+    row[FORCE_X] = c.fx;
+    row[FORCE_Y] = c.fy;
+    row[POINT_X] = c.x;
+    row[POINT_Y] = c.y;
+    double branch[3] = {centres[3 * c.b] - centres[3 * c.a], centres[3 * c.b + 1] - centres[3 * c.a + 1],
+                        0.0};
     domain->minimum_image(branch[0], branch[1], branch[2]);
     row[BRANCH_X] = branch[0];
     row[BRANCH_Y] = branch[1];

@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -252,6 +254,56 @@ void FixSPHGranContact::post_force(int vflag)
   stats[0] = ncontacts;
   stats[1] = nboundary;
   stats[2] = deepest;
+}
+
+/* ----------------------------------------------------------------------
+   all particle contacts go to rank 0, which sums them per disk pair
+------------------------------------------------------------------------- */
+
+std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
+{
+  constexpr int NRECORD = 6;
+  std::vector<double> mine;
+  mine.reserve(NRECORD * contacts.size());
+  for (const auto &c : contacts) {
+    const bool swap = c.disk_i > c.disk_j;
+    mine.insert(mine.end(), {(double) (swap ? c.disk_j : c.disk_i), (double) (swap ? c.disk_i : c.disk_j),
+                             swap ? -c.fx : c.fx, swap ? -c.fy : c.fy, c.x, c.y});
+  }
+  const int nmine = (int) mine.size();
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  if (comm->me == 0)
+    for (int p = 0; p < comm->nprocs; p++) {
+      offsets[p] = total;
+      total += counts[p];
+    }
+  std::vector<double> all(comm->me == 0 ? std::max(total, 1) : 1);
+  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+              MPI_DOUBLE, 0, world);
+
+  std::vector<DiskContact> result;
+  if (comm->me != 0) return result;
+  // force and force-weighted point sums per disk pair (output time only)
+  std::map<std::pair<tagint, tagint>, std::vector<double>> pairs;
+  for (int r = 0; r < total; r += NRECORD) {
+    const double *rec = &all[r];
+    auto &sum = pairs[{(tagint) rec[0], (tagint) rec[1]}];
+    if (sum.empty()) sum.assign(5, 0.0);
+    const double weight = std::sqrt(rec[2] * rec[2] + rec[3] * rec[3]);
+    sum[0] += rec[2];
+    sum[1] += rec[3];
+    sum[2] += weight * rec[4];
+    sum[3] += weight * rec[5];
+    sum[4] += weight;
+  }
+  for (const auto &entry : pairs) {
+    const auto &sum = entry.second;
+    result.push_back({entry.first.first, entry.first.second, sum[0], sum[1], sum[2] / sum[4],
+                      sum[3] / sum[4]});
+  }
+  return result;
 }
 
 /* ----------------------------------------------------------------------

@@ -46,6 +46,15 @@ class FixSPHGranContact : public Fix {
   };
   const std::vector<ParticleContact> &particle_contacts() const { return contacts; }
 
+  // the particle contacts of all ranks summed per pair of disks (a < b), on
+  // rank 0 (empty on the others); collective. Force on b from a, and the
+  // force-weighted mean of the particle-pair midpoints.
+  struct DiskContact {
+    tagint a, b;
+    double fx, fy, x, y;
+  };
+  std::vector<DiskContact> disk_contacts();
+
  private:
   double threshold;        // colour below this marks a boundary particle
   double cos_critical;     // cos of the critical angle of Eq. 41
