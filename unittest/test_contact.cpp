@@ -1,8 +1,8 @@
 // Contact between disks and with walls (issue: contact, walls, cyclic protocol).
 #include "sphgran_test.h"
 
+#include "lead_material.h"
 #include "sphgran_kernel.h"
-#include "sphgran_material.h"
 
 #include "fix.h"
 #include "modify.h"
@@ -327,17 +327,7 @@ CentreErrors brazilian(int particles)
   const double force = 0.5 * (f_bottom + f_top);
 
   auto *fix = lmp.lmp->modify->get_fix_by_id("state");
-  const SPHGRAN::Material lead = [] {
-    SPHGRAN::Material m;
-    m.rho0 = 11340;
-    m.c0 = 1190;
-    m.S = 1.8;
-    m.Gamma = 2.0;
-    m.G = 5.6e9;
-    m.E = 16e9;
-    return m;
-  }();
-  const SPHGRAN::MieGrueneisen eos(lead);
+  const SPHGRAN::MieGrueneisen eos(lead_material());
   const SPHGRAN::CubicSpline2D kernel(1.5 * dp);
   double sums[3] = {0.0, 0.0, 0.0}, all[3];
   auto *atom = lmp.lmp->atom;

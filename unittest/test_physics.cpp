@@ -8,6 +8,7 @@
 #include "sphgran_coordination.h"
 #include "sphgran_material.h"
 #include "sphgran_protocol.h"
+#include "lead_material.h"
 
 #include <gtest/gtest.h>
 
@@ -18,17 +19,7 @@ using namespace SPHGRAN;
 
 namespace {
 
-Material lead()
-{
-  Material m;
-  m.rho0 = 11340.0;
-  m.c0 = 1190.0;
-  m.S = 1.8;
-  m.Gamma = 2.0;
-  m.G = 5.6e9;
-  m.E = 16e9;
-  return m;
-}
+Material lead() { return lead_material(); }
 
 // sums of a square lattice of spacing dp around the origin, for h = 1.5 dp
 struct LatticeSums {
