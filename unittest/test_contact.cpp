@@ -382,3 +382,39 @@ TEST(Coordination, TwoTouchingDisks)
   }
   EXPECT_TRUE(touched);
 }
+
+// A column of three disks held between two walls: every contact carries the
+// wall force, so the contact-network stress is the wall stress (Eq. 44)
+// times (sum of the branch lengths) / (distance between the walls).
+TEST(Pressure, ColumnOfDisksBetweenWalls)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, "", 0.012));
+  const int rings = 4;
+  const double dp = ring_spacing(61, RADIUS), spacing = 60.0 / rings;
+  const double turn = std::fmod(90.0 - spacing / 2.0, spacing);
+  const double reach = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
+  const std::string rotate = " rotate " + std::to_string(turn) + " 0 0 1";
+  const double pitch = 2.0 * reach;    // disks touching face to face
+  lmp.cmds({"create_atoms 0 single 0 -" + std::to_string(pitch) + " 0 mol disk 1" + rotate,
+            "create_atoms 0 single 0 0 0 mol disk 2" + rotate,
+            "create_atoms 0 single 0 " + std::to_string(pitch) + " 0 mol disk 3" + rotate,
+            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+            "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
+            "variable top equal " + std::to_string(pitch + reach) + "-v_travel",
+            "variable bottom equal -v_top", "fix walls all sphgran/wall ylo v_bottom yhi v_top",
+            "compute p all sphgran/pressure contact walls",
+            "fix avg all ave/time 1 2000 7000 c_p[*] f_walls[3] f_walls[4]", "run 7000"});
+  const double wall_yy = lmp.equal("f_avg[2]"), network_yy = lmp.equal("f_avg[6]");
+  const double force = 0.5 * (lmp.equal("f_avg[9]") + lmp.equal("f_avg[10]"));
+  const double top = lmp.equal("v_top");
+  const double area = 2.0 * top * 0.024;    // between the walls, across the box
+  EXPECT_NEAR(wall_yy, -force * 2.0 * top / area, 1e-9 * force * 2.0 * top / area);
+  EXPECT_LT(wall_yy, 0.0);
+  EXPECT_NEAR(network_yy / wall_yy, 2.0 * pitch / (2.0 * top), 0.02);
+  EXPECT_NEAR(lmp.equal("f_avg[1]"), 0.0, 1e-12);                  // no x walls
+  EXPECT_NEAR(lmp.equal("f_avg[5]"), 0.0, 1e-3 * std::fabs(network_yy));    // column stays straight
+  EXPECT_NEAR(lmp.equal("f_avg[4]"), -0.5 * wall_yy, 1e-12 * std::fabs(wall_yy));
+  ::testing::Test::RecordProperty("network_over_wall", as_text(network_yy / wall_yy));
+  ::testing::Test::RecordProperty("expected_ratio", as_text(2.0 * pitch / (2.0 * top)));
+}

@@ -144,6 +144,12 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed 1 hold 0 cycles 0", "cycles must be >= 1");
   expect_error(scene, "compute cl all sphgran/contact/local", "Illegal compute sphgran/contact/local");
   expect_error(scene, "compute z all sphgran/coord", "Illegal compute sphgran/coord");
+  expect_error(scene, "compute p all sphgran/pressure int", "Illegal compute sphgran/pressure");
+  expect_error(with(scene, {"fix c all sphgran/contact", "compute p all sphgran/pressure c int",
+                            "thermo_style custom step c_p[4]"}),
+               "run 0", "int is not the ID of a fix sphgran/wall");
+  expect_error(with(scene, {"compute p all sphgran/pressure int int", "thermo_style custom step c_p[4]"}),
+               "run 0", "int is not the ID of a fix sphgran/contact");
   expect_error(scene, "compute z all sphgran/coord int neighbours 3", "Unknown compute sphgran/coord keyword");
   expect_error(scene, "compute z all sphgran/coord int rattler 0", "rattler N must be >= 1");
   expect_error(with(scene, {"compute z all sphgran/coord int", "thermo_style custom step c_z[1]"}),

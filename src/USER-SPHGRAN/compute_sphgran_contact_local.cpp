@@ -54,30 +54,6 @@ void ComputeSPHGranContactLocal::init()
 }
 
 /* ----------------------------------------------------------------------
-   centroid of each disk (molecule) from unwrapped positions, on all ranks
-------------------------------------------------------------------------- */
-
-void ComputeSPHGranContactLocal::disk_centres(int ndisks, double *centres)
-{
-  std::vector<double> local(3 * (ndisks + 1), 0.0);
-  double **x = atom->x;
-  for (int i = 0; i < atom->nlocal; i++) {
-    double unwrapped[3];
-    domain->unmap(x[i], atom->image[i], unwrapped);
-    const tagint disk = atom->molecule[i];
-    local[3 * disk] += unwrapped[0];
-    local[3 * disk + 1] += unwrapped[1];
-    local[3 * disk + 2] += 1.0;
-  }
-  MPI_Allreduce(local.data(), centres, 3 * (ndisks + 1), MPI_DOUBLE, MPI_SUM, world);
-  for (int d = 0; d <= ndisks; d++)
-    if (centres[3 * d + 2] > 0.0) {
-      centres[3 * d] /= centres[3 * d + 2];
-      centres[3 * d + 1] /= centres[3 * d + 2];
-    }
-}
-
-/* ----------------------------------------------------------------------
    all particle contacts go to rank 0, which sums them per disk pair; the
    force in a row is that on the disk of larger ID from the smaller one
 ------------------------------------------------------------------------- */
@@ -87,11 +63,7 @@ void ComputeSPHGranContactLocal::compute_local()
   invoked_local = update->ntimestep;
   const auto contacts = contact->disk_contacts();
 
-  tagint ndisks_local = 0, ndisks = 0;
-  for (int i = 0; i < atom->nlocal; i++) ndisks_local = std::max(ndisks_local, atom->molecule[i]);
-  MPI_Allreduce(&ndisks_local, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  std::vector<double> centres(3 * (ndisks + 1));
-  disk_centres((int) ndisks, centres.data());
+  const auto centres = contact->disk_centres();
 
   size_local_rows = 0;
   if ((int) contacts.size() > nmax_rows) {

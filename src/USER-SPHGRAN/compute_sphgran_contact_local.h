@@ -34,7 +34,6 @@ class ComputeSPHGranContactLocal : public Compute {
   int nmax_rows;
   double **rows;
 
-  void disk_centres(int ndisks, double *centres);
 };
 
 }    // namespace LAMMPS_NS

@@ -42,6 +42,11 @@ ComputeSPHGranCoord::ComputeSPHGranCoord(LAMMPS *lmp, int narg, char **arg) :
   vector = new double[4];
 }
 
+ComputeSPHGranCoord::~ComputeSPHGranCoord()
+{
+  delete[] vector;
+}
+
 /* ---------------------------------------------------------------------- */
 
 void ComputeSPHGranCoord::init()

@@ -21,6 +21,7 @@ namespace LAMMPS_NS {
 class ComputeSPHGranCoord : public Compute {
  public:
   ComputeSPHGranCoord(class LAMMPS *, int, char **);
+  ~ComputeSPHGranCoord() override;
 
   void init() override;
   void compute_vector() override;

@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "force.h"
 #include "group.h"
@@ -304,6 +305,32 @@ std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
                       sum[3] / sum[4]});
   }
   return result;
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::vector<double> FixSPHGranContact::disk_centres()
+{
+  tagint local_max = 0, ndisks = 0;
+  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
+  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  std::vector<double> local(3 * (ndisks + 1), 0.0), centres(3 * (ndisks + 1), 0.0);
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double unwrapped[3];
+    domain->unmap(x[i], atom->image[i], unwrapped);
+    const tagint disk = atom->molecule[i];
+    local[3 * disk] += unwrapped[0];
+    local[3 * disk + 1] += unwrapped[1];
+    local[3 * disk + 2] += 1.0;
+  }
+  MPI_Allreduce(local.data(), centres.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (tagint d = 0; d <= ndisks; d++)
+    if (centres[3 * d + 2] > 0.0) {
+      centres[3 * d] /= centres[3 * d + 2];
+      centres[3 * d + 1] /= centres[3 * d + 2];
+    }
+  return centres;
 }
 
 /* ----------------------------------------------------------------------

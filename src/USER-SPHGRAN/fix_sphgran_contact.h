@@ -54,6 +54,9 @@ class FixSPHGranContact : public Fix {
     double fx, fy, x, y;
   };
   std::vector<DiskContact> disk_contacts();
+  // centroid x, y and particle count of each disk (index = molecule ID, 0
+  // unused) from unwrapped positions, on all ranks; collective
+  std::vector<double> disk_centres();
 
  private:
   double threshold;        // colour below this marks a boundary particle

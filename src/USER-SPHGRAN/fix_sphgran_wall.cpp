@@ -47,7 +47,7 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
     active[k] = 0;
     constant_position[k] = position[k] = previous[k] = speed[k] = 0.0;
     variable_index[k] = -1;
-    wall_force[k] = wall_force_all[k] = 0.0;
+    wall_force[k] = wall_force_all[k] = wall_moment[k] = 0.0;
   }
 
   int iarg = 3, nwalls = 0;
@@ -193,7 +193,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
   double **x = atom->x, **f = atom->f, **vest = atom->vest;
   const int *mask = atom->mask, *type = atom->type;
   force_flag = 0;
-  for (int k = 0; k < NFACES; k++) wall_force[k] = 0.0;
+  for (int k = 0; k < NFACES; k++) wall_force[k] = wall_moment[k] = 0.0;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -224,6 +224,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
       f[i][0] += push * n_w.x;
       f[i][1] += push * n_w.y;
       wall_force[k] += push;
+      wall_moment[k] += push * x[i][k < 2 ? 1 : 0];
     }
   }
 }
@@ -241,6 +242,39 @@ double FixSPHGranWall::compute_vector(int n)
     force_flag = 1;
   }
   return wall_force_all[n];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHGranWall::container_area() const
+{
+  // a missing wall is replaced by the box boundary
+  double bound[NFACES];
+  for (int k = 0; k < NFACES; k++)
+    bound[k] = active[k] ? position[k] : (k % 2 ? domain->boxhi[k / 2] : domain->boxlo[k / 2]);
+  return (bound[1] - bound[0]) * (bound[3] - bound[2]);
+}
+
+/* ----------------------------------------------------------------------
+   Eq. 44, sigma_ab = (1/2A) sum (F_a x_b + F_b x_a), over the forces the
+   walls apply at the points where the particles meet them: the wall
+   coordinate across it, the particle's along it
+------------------------------------------------------------------------- */
+
+void FixSPHGranWall::boundary_stress(double *sigma, double &area)
+{
+  double local[2 * NFACES], all[2 * NFACES];
+  for (int k = 0; k < NFACES; k++) {
+    local[k] = wall_force[k];
+    local[NFACES + k] = wall_moment[k];
+  }
+  MPI_Allreduce(local, all, 2 * NFACES, MPI_DOUBLE, MPI_SUM, world);
+  const double *force = all, *moment = all + NFACES;
+  area = container_area();
+  // xlo and ylo push along +x, +y; xhi and yhi along -x, -y
+  sigma[0] = (force[0] * position[0] - force[1] * position[1]) / area;
+  sigma[1] = (force[2] * position[2] - force[3] * position[3]) / area;
+  sigma[2] = 0.5 * (moment[0] - moment[1] + moment[2] - moment[3]) / area;
 }
 
 /* ----------------------------------------------------------------------

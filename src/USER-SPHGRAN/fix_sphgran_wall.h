@@ -31,6 +31,12 @@ class FixSPHGranWall : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  // Eq. 44 from the wall forces: sigma_xx, sigma_yy, sigma_xy (tension
+  // positive) of the container, and its area; collective
+  void boundary_stress(double *sigma, double &area);
+  // the container spanned by the walls (the box boundary where a wall is missing)
+  double container_area() const;
+
  private:
   static constexpr int NFACES = 4;    // xlo, xhi, ylo, yhi
   int active[NFACES];
@@ -41,6 +47,7 @@ class FixSPHGranWall : public Fix {
   int have_previous;
   double area_factor;
   double wall_force[NFACES], wall_force_all[NFACES];
+  double wall_moment[NFACES];    // sum of push times the coordinate along the wall
   int force_flag;
   class PairSPHGranElastic *pair;
 

@@ -1,0 +1,89 @@
+/* ----------------------------------------------------------------------
+   USER-SPHGRAN: SPH disks for granular packings (2D).
+   Equation numbers refer to Tayeb, Mao & Zhang, IMECE2016-67553.
+------------------------------------------------------------------------- */
+
+#include "compute_sphgran_pressure.h"
+
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_sphgran_contact.h"
+#include "fix_sphgran_wall.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+enum { WALL_XX = 0, WALL_YY, WALL_XY, WALL_P, NET_XX, NET_YY, NET_XY, NET_P, NVALUES };
+}
+
+/* ----------------------------------------------------------------------
+   compute ID all sphgran/pressure contact-fix-ID wall-fix-ID
+------------------------------------------------------------------------- */
+
+ComputeSPHGranPressure::ComputeSPHGranPressure(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), contact(nullptr), wall(nullptr)
+{
+  if (narg != 5)
+    error->all(FLERR, "Illegal compute sphgran/pressure command: use 'compute ID all "
+                      "sphgran/pressure <ID of fix sphgran/contact> <ID of fix sphgran/wall>'");
+  contact_id = arg[3];
+  wall_id = arg[4];
+  vector_flag = 1;
+  size_vector = NVALUES;
+  extvector = 0;
+  vector = new double[NVALUES];
+}
+
+ComputeSPHGranPressure::~ComputeSPHGranPressure()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputeSPHGranPressure::init()
+{
+  contact = dynamic_cast<FixSPHGranContact *>(modify->get_fix_by_id(contact_id));
+  if (!contact)
+    error->all(FLERR, "Compute sphgran/pressure: {} is not the ID of a fix sphgran/contact",
+               contact_id);
+  wall = dynamic_cast<FixSPHGranWall *>(modify->get_fix_by_id(wall_id));
+  if (!wall)
+    error->all(FLERR, "Compute sphgran/pressure: {} is not the ID of a fix sphgran/wall", wall_id);
+}
+
+/* ----------------------------------------------------------------------
+   1-3: sigma_xx, sigma_yy, sigma_xy from the walls (Eq. 44), 4: their
+   pressure; 5-8 the same from the contact network,
+   sigma_ab = -(1/A) sum_c (f_a l_b + f_b l_a)/2 with f the force on disk b
+   from disk a and l = x_b - x_a. Stresses are tension positive; the
+   pressures are minus half the trace (2D), compression positive.
+------------------------------------------------------------------------- */
+
+void ComputeSPHGranPressure::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  double area;
+  wall->boundary_stress(vector, area);
+  vector[WALL_P] = -0.5 * (vector[WALL_XX] + vector[WALL_YY]);
+
+  const auto contacts = contact->disk_contacts();
+  const auto centres = contact->disk_centres();
+  double network[3] = {0.0, 0.0, 0.0};
+  for (const auto &c : contacts) {
+    double l[3] = {centres[3 * c.b] - centres[3 * c.a], centres[3 * c.b + 1] - centres[3 * c.a + 1],
+                   0.0};
+    domain->minimum_image(l[0], l[1], l[2]);
+    network[0] -= c.fx * l[0];
+    network[1] -= c.fy * l[1];
+    network[2] -= 0.5 * (c.fx * l[1] + c.fy * l[0]);
+  }
+  MPI_Bcast(network, 3, MPI_DOUBLE, 0, world);    // the contacts are on rank 0
+  vector[NET_XX] = network[0] / area;
+  vector[NET_YY] = network[1] / area;
+  vector[NET_XY] = network[2] / area;
+  vector[NET_P] = -0.5 * (vector[NET_XX] + vector[NET_YY]);
+}
