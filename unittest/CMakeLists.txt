@@ -37,3 +37,7 @@ add_test(NAME contact_2_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_contact> --gtest_filter=Collision.OneRank*)
 set_tests_properties(contact_2_ranks PROPERTIES
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# the jamming decks and their figure tool run end to end
+add_test(NAME jamming_decks_smoke
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_jamming)
