@@ -112,11 +112,15 @@ void FixSPHGranContact::init()
                       "colour function, densities and sound speeds from it");
   pair->request_colour();
 
+  const int ntp1 = atom->ntypes + 1;
+  detection_sq.assign(ntp1 * ntp1, 0.0);
   double cut = 0.0;
-  for (int t = 1; t <= atom->ntypes; t++) {
-    const double d0 = pair->particle_spacing(t);
-    cut = std::max(cut, contact_distance(d0, d0));
-  }
+  for (int a = 1; a < ntp1; a++)
+    for (int b = 1; b < ntp1; b++) {
+      const double d = contact_distance(pair->particle_spacing(a), pair->particle_spacing(b));
+      detection_sq[a * ntp1 + b] = d * d;
+      cut = std::max(cut, d);
+    }
   // forces go to owned atoms only (post_force comes after the reverse
   // communication of forces), so every rank sees each pair it owns a side of
   auto req = neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF);
@@ -180,6 +184,7 @@ void FixSPHGranContact::post_force(int vflag)
   const tagint *molecule = atom->molecule, *tag = atom->tag;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
 
   contacts.clear();
   double ncontacts = 0.0, deepest = 0.0, nboundary = 0.0;
@@ -206,8 +211,7 @@ void FixSPHGranContact::post_force(int vflag)
       const double d_j = pair->particle_spacing(jtype);
       const Vec2 r_ij = {x[j][0] - x[i][0], x[j][1] - x[i][1]};
       const double rsq = dot(r_ij, r_ij);
-      const double cut = contact_distance(d_i, d_j);
-      if (rsq >= cut * cut) continue;
+      if (rsq >= detection_sq[itype * ntp1 + jtype]) continue;
 
       Vec2 n_av;
       const Vec2 n_j = {boundary[j][NORMAL_X], boundary[j][NORMAL_Y]};

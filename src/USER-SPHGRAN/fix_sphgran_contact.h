@@ -66,6 +66,7 @@ class FixSPHGranContact : public Fix {
   double **boundary;       // per atom: flag (0/1), outward normal x, y
   class PairSPHGranElastic *pair;
   class NeighList *list;
+  std::vector<double> detection_sq;    // Eq. 40 distance squared, per type pair
   std::vector<ParticleContact> contacts;
   double stats[3];         // particle contacts, boundary particles, largest penetration / d0
   int detect_now;

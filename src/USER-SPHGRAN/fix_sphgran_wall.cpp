@@ -28,6 +28,11 @@ namespace {
 const char *const face_names[] = {"xlo", "xhi", "ylo", "yhi"};
 // unit normal pointing from each wall into the container
 const Vec2 inward[] = {{1.0, 0.0}, {-1.0, 0.0}, {0.0, 1.0}, {0.0, -1.0}};
+// +1 for the lo walls, -1 for the hi walls: inward along their axis
+double inward_sign(int face)
+{
+  return face % 2 == 0 ? 1.0 : -1.0;
+}
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -156,7 +161,7 @@ void FixSPHGranWall::check_placement()
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
-      const double s = (x[i][k / 2] - position[k]) * (k % 2 == 0 ? 1.0 : -1.0);
+      const double s = (x[i][k / 2] - position[k]) * inward_sign(k);
       if (s < 0.0 && atom->tag[i] > behind[k]) behind[k] = atom->tag[i];
     }
   }
@@ -202,13 +207,12 @@ void FixSPHGranWall::post_force(int /*vflag*/)
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const Vec2 n_w = inward[k];
-      const double s = (x[i][0] - position[k] * std::fabs(n_w.x)) * n_w.x +
-          (x[i][1] - position[k] * std::fabs(n_w.y)) * n_w.y;
+      const double s = (x[i][k / 2] - position[k]) * inward_sign(k);    // distance inside
       if (s >= 0.5 * d0) continue;
       const Vec2 r_mirror = {-2.0 * s * n_w.x, -2.0 * s * n_w.y};
       const Vec2 n_av = {-n_w.x, -n_w.y};
       const Vec2 v_i = {vest[i][0], vest[i][1]};
-      const double relative_normal = dot(v_i, n_w) - speed[k] * (k % 2 == 0 ? 1.0 : -1.0);
+      const double relative_normal = dot(v_i, n_w) - speed[k] * inward_sign(k);
       const Vec2 v_mirror = {v_i.x - 2.0 * relative_normal * n_w.x,
                              v_i.y - 2.0 * relative_normal * n_w.y};
       const double depth = penetration(d0, d0, r_mirror, n_av);

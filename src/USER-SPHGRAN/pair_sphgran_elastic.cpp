@@ -50,7 +50,7 @@ double *material_field(Material &m, int index)
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
     spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr), colour(nullptr),
-    comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0), colour_flag(0)
+    comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0), colour_flag(0), ntypes_plus_one(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -91,6 +91,7 @@ void PairSPHGranElastic::allocate()
 {
   allocated = 1;
   const int n = atom->ntypes;
+  ntypes_plus_one = n + 1;
   memory->create(setflag, n + 1, n + 1, "pair:setflag");
   memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
   memory->create(smoothing_length, n + 1, n + 1, "pair:smoothing_length");
@@ -343,13 +344,6 @@ double PairSPHGranElastic::init_one(int i, int j)
   kernels[i * ntp1 + j] = kernels[j * ntp1 + i] = kernel;
   inv_w_spacing[i * ntp1 + j] = inv_w_spacing[j * ntp1 + i] = 1.0 / kernel.value(dp);    // Eq. 17
   return kernel.support();
-}
-
-/* ---------------------------------------------------------------------- */
-
-int PairSPHGranElastic::atom_ntypes() const
-{
-  return atom->ntypes;
 }
 
 /* ---------------------------------------------------------------------- */

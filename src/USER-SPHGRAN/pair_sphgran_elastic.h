@@ -72,7 +72,7 @@ class PairSPHGranElastic : public Pair {
   double volume(int i) const { return particles[i].volume; }
   const SPHGRAN::CubicSpline2D &kernel(int itype, int jtype) const
   {
-    return kernels[itype * (atom_ntypes() + 1) + jtype];
+    return kernels[itype * ntypes_plus_one + jtype];
   }
   double particle_spacing(int type) const { return spacing[type][type]; }
 
@@ -117,7 +117,7 @@ class PairSPHGranElastic : public Pair {
   Colour *colour;
   // the layout of stress_terms that the accessors above rely on
   static constexpr int NSTRESS_RECORD = 8, SOUND_SLOT = 6, DENSITY_SLOT = 7;
-  int atom_ntypes() const;
+  int ntypes_plus_one;    // row length of the flattened per-type-pair tables
 
   void allocate();
   void grow_scratch();
