@@ -383,9 +383,9 @@ TEST(Coordination, TwoTouchingDisks)
   EXPECT_TRUE(touched);
 }
 
-// A column of three disks held between two walls: every contact carries the
-// wall force, so the contact-network stress is the wall stress (Eq. 44)
-// times (sum of the branch lengths) / (distance between the walls).
+// A column of three disks held between two walls: the contact-network stress
+// (disk-disk branches plus the disk-wall half branches) is the wall stress
+// (Eq. 44) in equilibrium; the hold leaves a small vibration.
 TEST(Pressure, ColumnOfDisksBetweenWalls)
 {
   Lammps lmp;
@@ -411,10 +411,9 @@ TEST(Pressure, ColumnOfDisksBetweenWalls)
   const double area = 2.0 * top * 0.024;    // between the walls, across the box
   EXPECT_NEAR(wall_yy, -force * 2.0 * top / area, 1e-9 * force * 2.0 * top / area);
   EXPECT_LT(wall_yy, 0.0);
-  EXPECT_NEAR(network_yy / wall_yy, 2.0 * pitch / (2.0 * top), 0.02);
+  EXPECT_NEAR(network_yy / wall_yy, 1.0, 0.01);
   EXPECT_NEAR(lmp.equal("f_avg[1]"), 0.0, 1e-12);                  // no x walls
   EXPECT_NEAR(lmp.equal("f_avg[5]"), 0.0, 1e-3 * std::fabs(network_yy));    // column stays straight
   EXPECT_NEAR(lmp.equal("f_avg[4]"), -0.5 * wall_yy, 1e-12 * std::fabs(wall_yy));
   ::testing::Test::RecordProperty("network_over_wall", as_text(network_yy / wall_yy));
-  ::testing::Test::RecordProperty("expected_ratio", as_text(2.0 * pitch / (2.0 * top)));
 }

@@ -156,4 +156,15 @@ TEST(BadInput, ContactWallAndCyclic)
                "run 0", "int is not the ID of a fix sphgran/contact");
   expect_error(with(scene, {"compute cl all sphgran/contact/local int", "dump d all local 1 /dev/null c_cl[1]"}),
                "run 0", "int is not the ID of a fix sphgran/contact");
+  expect_error(scene, "compute phi all sphgran/phi", "Illegal compute sphgran/phi");
+  expect_error(with(scene, {"compute phi all sphgran/phi int", "thermo_style custom step c_phi[1]"}),
+               "run 0", "int is not the ID of a fix sphgran/wall");
+  expect_error(scene, "compute o all sphgran/psi6", "Illegal compute sphgran/psi6");
+  expect_error(scene, "compute o all sphgran/psi6 c range 2", "Unknown compute sphgran/psi6 keyword");
+  expect_error(scene, "compute o all sphgran/psi6 c cutoff 0", "cutoff must be > 0");
+  expect_error(with(scene, {"compute o all sphgran/psi6 int", "thermo_style custom step c_o[1]"}),
+               "run 0", "int is not the ID of a fix sphgran/contact");
+  expect_error({"units si", "dimension 2", "boundary p p p", "atom_style sphgran",
+                "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box"},
+               "compute o all sphgran/psi6 c", "does not take periodic images");
 }

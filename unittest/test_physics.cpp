@@ -6,6 +6,7 @@
 #include "sphgran_kernel.h"
 #include "sphgran_contact.h"
 #include "sphgran_coordination.h"
+#include "sphgran_order.h"
 #include "sphgran_material.h"
 #include "sphgran_protocol.h"
 #include "lead_material.h"
@@ -327,4 +328,56 @@ TEST(Coordination, RattlersRemovedIteratively)
   z = coordination(9, c, 3);
   EXPECT_DOUBLE_EQ(z.rattler_fraction, 2.0 / 9.0);
   EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 24.0 / 7.0);
+}
+
+TEST(BondOrder, HexagonalCrystalIsOneAndRandomCentresAreNot)
+{
+  // a rotated hexagonal patch: every interior disk has six neighbours at 60
+  // degrees, so |psi_6| = 1 there and the phases agree across the patch
+  std::vector<double> x, y, r;
+  const double a = 2.1, turn = 0.3;
+  for (int i = -6; i <= 6; i++)
+    for (int j = -6; j <= 6; j++) {
+      const double px = a * (i + 0.5 * j), py = a * (0.5 * std::sqrt(3.0) * j);
+      x.push_back(std::cos(turn) * px - std::sin(turn) * py);
+      y.push_back(std::sin(turn) * px + std::cos(turn) * py);
+      r.push_back(1.0);
+    }
+  auto order = bond_order_psi6(x, y, r, 1.4);
+  EXPECT_EQ(order.counted, (int) x.size());
+  EXPECT_NEAR(order.global, 1.0, 1e-12);    // edge disks too: their bonds are lattice bonds
+  EXPECT_NEAR(order.local_mean, 1.0, 1e-12);
+
+  // a square lattice: four bonds at 90 degrees cancel inside; the 24 edge
+  // disks keep three bonds (|psi_6| = 1/3), the 4 corners two (0)
+  x.clear();
+  y.clear();
+  r.clear();
+  for (int i = 0; i < 8; i++)
+    for (int j = 0; j < 8; j++) {
+      x.push_back(2.1 * i);
+      y.push_back(2.1 * j);
+      r.push_back(1.0);
+    }
+  order = bond_order_psi6(x, y, r, 1.2);
+  EXPECT_NEAR(order.local_mean, 24.0 / 3.0 / 64.0, 1e-12);
+
+  // uniformly random centres (a gas): local order well below a crystal's and
+  // the global phase averages out
+  x.clear();
+  y.clear();
+  r.clear();
+  unsigned state = 12345u;
+  auto uniform = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return (state >> 8) / double(1u << 24);
+  };
+  for (int k = 0; k < 2000; k++) {
+    x.push_back(100.0 * uniform());
+    y.push_back(100.0 * uniform());
+    r.push_back(1.0);
+  }
+  order = bond_order_psi6(x, y, r, 1.4);
+  EXPECT_LT(order.local_mean, 0.6);
+  EXPECT_LT(order.global, 0.05);
 }

@@ -57,10 +57,14 @@ void ComputeSPHGranPressure::init()
 
 /* ----------------------------------------------------------------------
    1-3: sigma_xx, sigma_yy, sigma_xy from the walls (Eq. 44), 4: their
-   pressure; 5-8 the same from the contact network,
-   sigma_ab = -(1/A) sum_c (f_a l_b + f_b l_a)/2 with f the force on disk b
-   from disk a and l = x_b - x_a. Stresses are tension positive; the
-   pressures are minus half the trace (2D), compression positive.
+   pressure; 5-8 the same from the contact network (Love-Weber):
+   sigma_ab = (1/A) sum over disks d, sum over their contacts c of
+   f_a (x_c - x_d)_b, symmetrised, with f the force on d. A disk-disk
+   contact adds -f l (f on disk b, l = x_b - x_a) whatever its point; a
+   disk-wall contact adds f (x_c - x_d), the wall's Eq. 44 term less the
+   push times the disk centre. Stresses are tension positive; the
+   pressures are minus half the trace (2D), compression positive. In static
+   equilibrium the two agree exactly.
 ------------------------------------------------------------------------- */
 
 void ComputeSPHGranPressure::compute_vector()
@@ -82,8 +86,9 @@ void ComputeSPHGranPressure::compute_vector()
     network[2] -= 0.5 * (c.fx * l[1] + c.fy * l[0]);
   }
   MPI_Bcast(network, 3, MPI_DOUBLE, 0, world);    // the contacts are on rank 0
-  vector[NET_XX] = network[0] / area;
-  vector[NET_YY] = network[1] / area;
-  vector[NET_XY] = network[2] / area;
+  double wall_on_centres[3];
+  wall->disk_centre_moments(centres, wall_on_centres);
+  for (int k = 0; k < 3; k++)
+    vector[NET_XX + k] = (network[k] - wall_on_centres[k]) / area + vector[WALL_XX + k];
   vector[NET_P] = -0.5 * (vector[NET_XX] + vector[NET_YY]);
 }

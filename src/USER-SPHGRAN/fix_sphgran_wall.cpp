@@ -199,6 +199,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
   const int *mask = atom->mask, *type = atom->type;
   force_flag = 0;
   for (int k = 0; k < NFACES; k++) wall_force[k] = wall_moment[k] = 0.0;
+  pushes.clear();
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -229,6 +230,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
       f[i][1] += push * n_w.y;
       wall_force[k] += push;
       wall_moment[k] += push * x[i][k < 2 ? 1 : 0];
+      pushes.push_back({i, push * n_w.x, push * n_w.y});
     }
   }
 }
@@ -279,6 +281,20 @@ void FixSPHGranWall::boundary_stress(double *sigma, double &area)
   sigma[0] = (force[0] * position[0] - force[1] * position[1]) / area;
   sigma[1] = (force[2] * position[2] - force[3] * position[3]) / area;
   sigma[2] = 0.5 * (moment[0] - moment[1] + moment[2] - moment[3]) / area;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranWall::disk_centre_moments(const std::vector<double> &centres, double *moment)
+{
+  double local[3] = {0.0, 0.0, 0.0};
+  for (const auto &p : pushes) {
+    const double *centre = &centres[3 * atom->molecule[p.atom]];
+    local[0] += p.fx * centre[0];
+    local[1] += p.fy * centre[1];
+    local[2] += 0.5 * (p.fx * centre[1] + p.fy * centre[0]);
+  }
+  MPI_Allreduce(local, moment, 3, MPI_DOUBLE, MPI_SUM, world);
 }
 
 /* ----------------------------------------------------------------------

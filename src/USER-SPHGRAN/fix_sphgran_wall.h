@@ -14,6 +14,7 @@ FixStyle(sphgran/wall,FixSPHGranWall);
 #include "fix.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -36,6 +37,10 @@ class FixSPHGranWall : public Fix {
   void boundary_stress(double *sigma, double &area);
   // the container spanned by the walls (the box boundary where a wall is missing)
   double container_area() const;
+  // sum over the particles the walls pushed in the last step of that push
+  // (x) the centre of the particle's disk (centres indexed by molecule ID,
+  // as FixSPHGranContact::disk_centres): xx, yy, xy symmetrised; collective
+  void disk_centre_moments(const std::vector<double> &centres, double *moment);
 
  private:
   static constexpr int NFACES = 4;    // xlo, xhi, ylo, yhi
@@ -48,6 +53,11 @@ class FixSPHGranWall : public Fix {
   double area_factor;
   double wall_force[NFACES], wall_force_all[NFACES];
   double wall_moment[NFACES];    // sum of push times the coordinate along the wall
+  struct Push {
+    int atom;
+    double fx, fy;
+  };
+  std::vector<Push> pushes;    // of the last step, for the contact-network stress
   int force_flag;
   class PairSPHGranElastic *pair;
 
