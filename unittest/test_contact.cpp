@@ -417,3 +417,27 @@ TEST(Pressure, ColumnOfDisksBetweenWalls)
   EXPECT_NEAR(lmp.equal("f_avg[4]"), -0.5 * wall_yy, 1e-12 * std::fabs(wall_yy));
   ::testing::Test::RecordProperty("network_over_wall", as_text(network_yy / wall_yy));
 }
+
+// The same coordination count serves a DEM run: the touching pairs of
+// compute property/local (cutoff radius) between LAMMPS granular disks. A
+// hexagonal flower of seven touching disks, an eighth hanging on it and a
+// ninth far away: the last two are the rattlers.
+TEST(Coordination, DemPairsFromPropertyLocal)
+{
+  Lammps lmp;
+  lmp.cmds({"units si", "dimension 2", "boundary f f p", "atom_style sphere", "comm_modify vel yes",
+            "region box block -10 10 -10 10 -1 1", "create_box 1 box", "create_atoms 1 single 0 0 0"});
+  for (int k = 0; k < 6; k++)
+    lmp.cmd("create_atoms 1 single " + std::to_string(1.99 * std::cos(k * M_PI / 3)) + " " +
+            std::to_string(1.99 * std::sin(k * M_PI / 3)) + " 0");
+  lmp.cmds({"create_atoms 1 single 3.98 0 0", "create_atoms 1 single 8 8 0",
+            "set type 1 diameter 2.0", "set type 1 density 1.0",
+            "pair_style granular", "pair_coeff * * hooke 1e3 0.5 tangential linear_nohistory 0 0",
+            "compute touching all property/local patom1 patom2 cutoff radius",
+            "compute z all sphgran/coord pairs c_touching", "thermo_style custom step c_z[1]",
+            "run 0"});
+  EXPECT_DOUBLE_EQ(lmp.equal("c_z[4]"), 13.0);    // 6 spokes, 6 around the rim, 1 hanging
+  EXPECT_NEAR(lmp.equal("c_z[1]"), 26.0 / 9.0, 1e-12);
+  EXPECT_NEAR(lmp.equal("c_z[3]"), 2.0 / 9.0, 1e-12);
+  EXPECT_NEAR(lmp.equal("c_z[2]"), 24.0 / 7.0, 1e-12);
+}

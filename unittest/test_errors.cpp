@@ -156,6 +156,9 @@ TEST(BadInput, ContactWallAndCyclic)
                "run 0", "int is not the ID of a fix sphgran/contact");
   expect_error(with(scene, {"compute cl all sphgran/contact/local int", "dump d all local 1 /dev/null c_cl[1]"}),
                "run 0", "int is not the ID of a fix sphgran/contact");
+  expect_error(scene, "compute z all sphgran/coord pairs touching", "pairs needs c_<compute ID>");
+  expect_error(with(scene, {"compute z all sphgran/coord pairs c_nothing", "thermo_style custom step c_z[1]"}),
+               "run 0", "nothing is not a local compute with two columns of atom IDs");
   expect_error(scene, "compute phi all sphgran/phi", "Illegal compute sphgran/phi");
   expect_error(with(scene, {"compute phi all sphgran/phi int", "thermo_style custom step c_phi[1]"}),
                "run 0", "int is not the ID of a fix sphgran/wall");

@@ -20,21 +20,35 @@
 using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
-   compute ID all sphgran/coord fix-ID [rattler N]
+   compute ID group sphgran/coord contact-fix-ID [rattler N]
+   compute ID group sphgran/coord pairs c_ID [rattler N]
 ------------------------------------------------------------------------- */
 
 ComputeSPHGranCoord::ComputeSPHGranCoord(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), contact(nullptr), min_contacts(3)
+    Compute(lmp, narg, arg), contact(nullptr), pairs(nullptr), pairs_mode(0), min_contacts(3)
 {
-  if (narg != 4 && narg != 6)
-    error->all(FLERR, "Illegal compute sphgran/coord command: use 'compute ID all sphgran/coord "
-                      "<ID of fix sphgran/contact> [rattler N]'");
-  fix_id = arg[3];
-  if (narg == 6) {
-    if (strcmp(arg[4], "rattler") != 0)
-      error->all(FLERR, "Unknown compute sphgran/coord keyword: {} (expected rattler)", arg[4]);
-    min_contacts = utils::inumeric(FLERR, arg[5], false, lmp);
+  const char *usage = "use 'compute ID all sphgran/coord <ID of fix sphgran/contact> [rattler N]' "
+                      "or 'compute ID all sphgran/coord pairs c_<ID of compute property/local "
+                      "patom1 patom2 cutoff radius> [rattler N]'";
+  int iarg = 4;
+  if (narg >= 5 && strcmp(arg[3], "pairs") == 0) {
+    if (strncmp(arg[4], "c_", 2) != 0)
+      error->all(FLERR, "Compute sphgran/coord pairs needs c_<compute ID>, not {}", arg[4]);
+    source_id = arg[4] + 2;
+    pairs_mode = 1;
+    iarg = 5;
+  } else if (narg >= 4) {
+    source_id = arg[3];
+  } else {
+    error->all(FLERR, "Illegal compute sphgran/coord command: {}", usage);
+  }
+  if (narg == iarg + 2) {
+    if (strcmp(arg[iarg], "rattler") != 0)
+      error->all(FLERR, "Unknown compute sphgran/coord keyword: {} (expected rattler)", arg[iarg]);
+    min_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
     if (min_contacts < 1) error->all(FLERR, "Compute sphgran/coord: rattler N must be >= 1");
+  } else if (narg != iarg) {
+    error->all(FLERR, "Illegal compute sphgran/coord command: {}", usage);
   }
   vector_flag = 1;
   size_vector = 4;
@@ -51,26 +65,77 @@ ComputeSPHGranCoord::~ComputeSPHGranCoord()
 
 void ComputeSPHGranCoord::init()
 {
-  contact = dynamic_cast<FixSPHGranContact *>(modify->get_fix_by_id(fix_id));
-  if (!contact)
-    error->all(FLERR, "Compute sphgran/coord: {} is not the ID of a fix sphgran/contact", fix_id);
+  if (pairs_mode) {
+    pairs = modify->get_compute_by_id(source_id);
+    if (!pairs || !pairs->local_flag || pairs->size_local_cols < 2)
+      error->all(FLERR, "Compute sphgran/coord: {} is not a local compute with two columns of "
+                        "atom IDs (compute property/local patom1 patom2 cutoff radius)",
+                 source_id);
+  } else {
+    contact = dynamic_cast<FixSPHGranContact *>(modify->get_fix_by_id(source_id));
+    if (!contact)
+      error->all(FLERR, "Compute sphgran/coord: {} is not the ID of a fix sphgran/contact",
+                 source_id);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the touching pairs of the local compute, each once, on rank 0
+------------------------------------------------------------------------- */
+
+void ComputeSPHGranCoord::gather_pair_rows(std::vector<std::pair<tagint, tagint>> &touching)
+{
+  if (pairs->invoked_local != update->ntimestep) pairs->compute_local();
+  std::vector<double> mine;
+  mine.reserve(2 * pairs->size_local_rows);
+  for (int r = 0; r < pairs->size_local_rows; r++) {
+    const double a = pairs->array_local[r][0], b = pairs->array_local[r][1];
+    mine.push_back(std::min(a, b));
+    mine.push_back(std::max(a, b));
+  }
+  const int nmine = (int) mine.size();
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  if (comm->me == 0)
+    for (int p = 0; p < comm->nprocs; p++) {
+      offsets[p] = total;
+      total += counts[p];
+    }
+  std::vector<double> all(std::max(total, 1));
+  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, world);
+  if (comm->me != 0) return;
+  for (int r = 0; r < total; r += 2) touching.emplace_back((tagint) all[r], (tagint) all[r + 1]);
+  // with newton off a pair across ranks is listed by both
+  std::sort(touching.begin(), touching.end());
+  touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
 }
 
 /* ----------------------------------------------------------------------
    1: mean contacts per disk, 2: the same without rattlers, 3: rattler
-   fraction, 4: number of disk contacts. Disks are the molecule IDs in use.
+   fraction, 4: number of disk contacts. Disks are the molecule IDs in use
+   (SPH) or the atoms of the group (pairs).
 ------------------------------------------------------------------------- */
 
 void ComputeSPHGranCoord::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  const auto contacts = contact->disk_contacts();
+  std::vector<std::pair<tagint, tagint>> touching;
+  if (pairs_mode) {
+    gather_pair_rows(touching);
+  } else {
+    for (const auto &c : contact->disk_contacts()) touching.emplace_back(c.a, c.b);
+  }
 
+  const tagint *disk_of = pairs_mode ? atom->tag : atom->molecule;
   tagint local_max = 0, max_id = 0;
-  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) local_max = std::max(local_max, disk_of[i]);
   MPI_Allreduce(&local_max, &max_id, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   std::vector<int> present_local(max_id + 1, 0), present(max_id + 1, 0);
-  for (int i = 0; i < atom->nlocal; i++) present_local[atom->molecule[i]] = 1;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) present_local[disk_of[i]] = 1;
   MPI_Allreduce(present_local.data(), present.data(), (int) max_id + 1, MPI_INT, MPI_MAX, world);
 
   if (comm->me == 0) {
@@ -78,10 +143,12 @@ void ComputeSPHGranCoord::compute_vector()
     int ndisks = 0;
     for (tagint d = 1; d <= max_id; d++)
       if (present[d]) index[d] = ndisks++;
-    std::vector<std::pair<int, int>> pairs;
-    pairs.reserve(contacts.size());
-    for (const auto &c : contacts) pairs.emplace_back(index[c.a], index[c.b]);
-    const auto z = SPHGRAN::coordination(ndisks, pairs, min_contacts);
+    std::vector<std::pair<int, int>> within;
+    within.reserve(touching.size());
+    for (const auto &c : touching)
+      if (c.first <= max_id && c.second <= max_id && index[c.first] >= 0 && index[c.second] >= 0)
+        within.emplace_back(index[c.first], index[c.second]);
+    const auto z = SPHGRAN::coordination(ndisks, within, min_contacts);
     vector[0] = z.mean;
     vector[1] = z.mean_without_rattlers;
     vector[2] = z.rattler_fraction;

@@ -14,10 +14,14 @@ ComputeStyle(sphgran/coord,ComputeSPHGranCoord);
 #include "compute.h"
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace LAMMPS_NS {
 
-// Mean coordination number of the disks, with and without rattlers.
+// Mean coordination number of the disks, with and without rattlers: the
+// SPH disks (molecules) of fix sphgran/contact, or the atoms of a DEM run
+// with the touching pairs of a local compute (compute property/local).
 class ComputeSPHGranCoord : public Compute {
  public:
   ComputeSPHGranCoord(class LAMMPS *, int, char **);
@@ -27,9 +31,12 @@ class ComputeSPHGranCoord : public Compute {
   void compute_vector() override;
 
  private:
-  std::string fix_id;
-  class FixSPHGranContact *contact;
-  int min_contacts;
+  std::string source_id;
+  class FixSPHGranContact *contact;    // SPH disks, or
+  class Compute *pairs;                // rows of two atom IDs, one row per touching pair
+  int pairs_mode, min_contacts;
+
+  void gather_pair_rows(std::vector<std::pair<tagint, tagint>> &touching);
 };
 
 
