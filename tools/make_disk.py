@@ -8,7 +8,11 @@ share of its area, V = pi R^2 / N, and mass m = rho0 V.  The paper's disk
 (IMECE2016-67553, Table 2) is K = 4 (61 particles) with R = 3.026 mm,
 so dp = 0.6724 mm and h = 1.5 dp = 1.0087 mm.
 
+With --dem it writes the same disk as one LAMMPS granular particle (atom_style
+sphere): diameter 2R and mass rho0 pi R^2, for the DEM twin of a scene.
+
 Usage: make_disk.py --particles 61 --radius 3.026e-3 --rho0 11340 -o disk61.mol
+       make_disk.py --dem --radius 3.026e-3 -o dem-disk.mol
 """
 import argparse
 import math
@@ -43,8 +47,11 @@ def main(argv=None):
     parser.add_argument("--thickness", type=float, default=1.0,
                         help="out-of-plane thickness (m); 2D LAMMPS masses are per this thickness")
     parser.add_argument("--type", type=int, default=1, help="atom type of the particles")
+    parser.add_argument("--dem", action="store_true", help="one granular particle instead of SPH rings")
     parser.add_argument("-o", "--output", required=True, help="molecule file to write")
     args = parser.parse_args(argv)
+    if args.dem:
+        return write_dem(args)
 
     try:
         rings = rings_for(args.particles)
@@ -72,6 +79,19 @@ def main(argv=None):
             out.write(f"{i} {mass:.12g}\n")
     print(f"wrote {args.output}: {n} particles, dp = {spacing:.6g} m, h = {h:.6g} m, "
           f"particle mass = {mass:.6g} kg (per {args.thickness:g} m thickness)")
+    return 0
+
+
+def write_dem(args):
+    mass = args.rho0 * math.pi * args.radius**2 * args.thickness
+    with open(args.output, "w") as out:
+        out.write(f"# DEM disk: one granular particle, radius {args.radius:.6g} m, rho0 {args.rho0:g} kg/m^3, "
+                  f"mass rho0 pi R^2 per {args.thickness:g} m (tools/make_disk.py --dem)\n\n")
+        out.write("1 atoms\n\nCoords\n\n1 0 0 0\n")
+        out.write(f"\nTypes\n\n1 {args.type}\n")
+        out.write(f"\nDiameters\n\n1 {2 * args.radius:.12g}\n")
+        out.write(f"\nMasses\n\n1 {mass:.12g}\n")
+    print(f"wrote {args.output}: one granular disk, radius {args.radius:.6g} m, mass {mass:.6g} kg")
     return 0
 
 
