@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The README's main-job command: set up and build, then run the cyclic
 # compression of examples/jamming (200 lead disks of 19 SPH particles, two
-# cycles, about 3 minutes on 2 cores) and the elastic-disk example, and
-# write their figures as PNG files into out/. Safe to run again: a run whose
+# cycles, about 3 minutes on 2 cores), its DEM twin examples/jamming-dem
+# (calibrated on the same SPH disks; seconds) and the elastic-disk example,
+# and write their figures as PNG files into out/. Safe to run again: a run whose
 # decks and lmp binary are unchanged and whose output is complete is not
 # repeated, only plotted.
 #   SPHGRAN_JAMMING_ARGS="-var N 100 -var P 19" bash tools/main.sh   (a smaller scene)
@@ -18,29 +19,60 @@ lmp=(mpirun -np "$ranks" --oversubscribe "$build/lmp")
 
 # a copy of an example deck that finds the shared files from anywhere
 stage() {
-  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|" "$1" > "$(basename "$1")"
+  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$out/jamming/|" \
+    "$1" > "$(basename "$1")"
+}
+# a run is repeated only when its decks, the binary or the arguments changed
+fingerprint() {
+  echo "$(cat "$@" "$build/lmp" | sha256sum | cut -c1-16)-$(echo "$ranks $jamming_args" | sha256sum | cut -c1-8)"
+}
+unchanged() {
+  [ -f stamp ] && [ "$(cat stamp)" = "$1" ] && grep -q "^Total wall time" log.lammps 2>/dev/null
+}
+value_of() {    # value_of NAME DEFAULT: a -var NAME value of the jamming arguments
+  local v
+  v=$(echo "$jamming_args" | sed -n "s/.*-var $1 \([^ ]*\).*/\1/p")
+  echo "${v:-$2}"
 }
 
-mkdir -p "$out/elastic-disk" "$out/jamming"
+mkdir -p "$out/elastic-disk" "$out/jamming" "$out/jamming-dem"
 cd "$out/elastic-disk"
 stage "$top/examples/elastic-disk/in.elastic-disk"
 "${lmp[@]}" -in in.elastic-disk -log log.lammps > /dev/null
 /usr/bin/python3 "$top/tools/plot_elastic_disk.py" energy.dat "$out/elastic-disk-energy.png"
 
+n=$(value_of N 200)
+p=$(value_of P 19)
+sizes=$(value_of sizes mono)
 cd "$out/jamming"
-stage "$top/examples/jamming/in.prepare"
-stage "$top/examples/jamming/in.jamming"
-stamp=$(cat in.prepare in.jamming "$build/lmp" | sha256sum | cut -c1-16)-$(echo "$ranks $jamming_args" | sha256sum | cut -c1-8)
-if [ -f stamp ] && [ "$(cat stamp)" = "$stamp" ] && grep -q "^Total wall time" log.lammps 2>/dev/null; then
+for f in in.prepare in.jamming scene.include protocol.include; do stage "$top/examples/jamming/$f"; done
+stamp=$(fingerprint in.prepare in.jamming scene.include protocol.include)
+if unchanged "$stamp"; then
   echo "main job: jamming run unchanged since $(date -r stamp), plotting only"
 else
   rm -f stamp contacts.*.dump jamming.dat
-  n=$(echo "$jamming_args" | sed -n 's/.*-var N \([0-9]*\).*/\1/p'); n=${n:-200}
-  "$build/lmp" -in in.prepare -var N "$n" -log log.prepare | grep "^prepare:"
+  "$build/lmp" -in in.prepare -var N "$n" -var sizes "$sizes" -log log.prepare | grep "^prepare:"
   echo "main job: running the cyclic compression on $ranks ranks (progress and time left in $out/jamming/log.lammps)"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming $jamming_args -log log.lammps | grep -E "^jamming:|Loop time"
   echo "$stamp" > stamp
 fi
-/usr/bin/python3 "$top/tools/plot_jamming.py" . "$out"
+
+cd "$out/jamming-dem"
+for f in in.calibrate in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
+stamp=$(fingerprint in.calibrate in.jamming-dem "$top/tools/calibrate_dem.py" ../jamming/stamp)
+if unchanged "$stamp"; then
+  echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
+else
+  rm -f stamp dem-contacts.*.dump dem-disks.*.dump jamming-dem.dat
+  for d in 1 2; do "$build/lmp" -in in.calibrate -var P "$p" -var disks $d -log "log.calibrate.$d" > /dev/null; done
+  /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" \
+    --figure "$out/dem-calibration.png"
+  echo "main job: running the DEM twin on $ranks ranks"
+  # shellcheck disable=SC2086
+  "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time"
+  echo "$stamp" > stamp
+fi
+cd "$out"
+/usr/bin/python3 "$top/tools/plot_jamming.py" jamming "$out" --dem jamming-dem | tee "$out/jamming-summary.txt"
 echo "main job done: figures in $out"

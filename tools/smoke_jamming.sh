@@ -1,20 +1,34 @@
 #!/usr/bin/env bash
 # A seconds-long run of the jamming decks (100 disks of 7 particles, one fast
-# cycle) and its figures, so that the test suite catches a broken deck or tool.
+# cycle), of the DEM twin's calibration and run, and of the figure tool, so
+# that the test suite catches a broken deck or tool.
 #   tools/smoke_jamming.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 lmp=$1
 work=$2
-rm -rf "$work" && mkdir -p "$work" && cd "$work"
-for deck in in.prepare in.jamming; do
-  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|" \
-    "$top/examples/jamming/$deck" > "$deck"
-done
+rm -rf "$work" && mkdir -p "$work/jamming" "$work/jamming-dem"
+stage() {
+  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$work/jamming/|" \
+    "$1" > "$(basename "$1")"
+}
+cd "$work/jamming"
+for f in in.prepare in.jamming scene.include protocol.include; do stage "$top/examples/jamming/$f"; done
 "$lmp" -in in.prepare -var N 100 -log none -screen none
-"$lmp" -in in.jamming -var N 100 -var P 7 -var cycles 1 -var speed 20 -var hold_transits 1 -log log.lammps -screen none
+fast=(-var N 100 -var P 7 -var cycles 1 -var speed 20 -var hold_transits 1)
+"$lmp" -in in.jamming "${fast[@]}" -log log.lammps -screen none
 rows=$(grep -cv '^#' jamming.dat)
 [ "$rows" -gt 10 ] || { echo "smoke_jamming: only $rows rows in jamming.dat" >&2; exit 1; }
-/usr/bin/python3 "$top/tools/plot_jamming.py" . figures
+
+cd "$work/jamming-dem"
+for f in in.calibrate in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
+for d in 1 2; do "$lmp" -in in.calibrate -var P 7 -var disks $d -log none -screen none; done
+/usr/bin/python3 "$top/tools/calibrate_dem.py" calibrate.7.1.dat calibrate.7.2.dat dem-stiffness.7.include
+"$lmp" -in in.jamming-dem "${fast[@]}" -log log.lammps -screen none
+dem_rows=$(grep -cv '^#' jamming-dem.dat)
+[ "$dem_rows" -gt 10 ] || { echo "smoke_jamming: only $dem_rows rows in jamming-dem.dat" >&2; exit 1; }
+
+cd "$work"
+/usr/bin/python3 "$top/tools/plot_jamming.py" jamming figures --dem jamming-dem
 for f in force_chains coordination pressure force_pdf; do test -s "figures/$f.png"; done
-echo "smoke_jamming: $rows rows of observables, 4 figures"
+echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures"

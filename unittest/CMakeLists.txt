@@ -41,3 +41,7 @@ set_tests_properties(contact_2_ranks PROPERTIES
 # the jamming decks and their figure tool run end to end
 add_test(NAME jamming_decks_smoke
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_jamming)
+
+# same seed, same output; 1 and 2 ranks, the same curves (SPH and the DEM twin)
+add_test(NAME jamming_reproducible
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/reproduce_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_jamming)

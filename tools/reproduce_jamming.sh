@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Reproducibility of the jamming decks on a small scene (100 disks of 7
+# particles, one fast cycle): the same seed gives the same packing (in.prepare
+# is run serially, as the decks and tools/main.sh do: its damped relaxation
+# follows a different path on another rank count) and, on the same rank
+# count, the same output file; 1 and 2 ranks give the same curves within
+# plotting accuracy (1% of each observable's range), for SPH and the DEM twin.
+#   tools/reproduce_jamming.sh LMP WORKDIR
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+lmp=$1
+work=$2
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+two=(mpirun -np 2 --oversubscribe "$lmp")
+compare=(/usr/bin/python3 "$top/tools/compare_series.py")
+rm -rf "$work" && mkdir -p "$work/jamming" "$work/jamming-dem"
+stage() {
+  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$work/jamming/|" \
+    "$1" > "$(basename "$1")"
+}
+scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1)
+
+cd "$work/jamming"
+for f in in.prepare in.jamming scene.include protocol.include; do stage "$top/examples/jamming/$f"; done
+"$lmp" -in in.prepare -var N 100 -var seed 4711 -log none -screen none && mv disks.100.mono.include first.include
+"$lmp" -in in.prepare -var N 100 -var seed 4711 -log none -screen none
+cmp first.include disks.100.mono.include
+echo "reproduce_jamming: in.prepare, same seed: the same packing"
+for run in a b; do
+  "$lmp" -in in.jamming "${scene[@]}" -log none -screen none && mv jamming.dat "sph.1.$run.dat"
+done
+"${compare[@]}" --exact sph.1.a.dat sph.1.b.dat
+"${two[@]}" -in in.jamming "${scene[@]}" -log none -screen none && mv jamming.dat sph.2.dat
+"${compare[@]}" sph.1.a.dat sph.2.dat --tolerance 0.01
+
+cd "$work/jamming-dem"
+for f in in.calibrate in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
+for d in 1 2; do "$lmp" -in in.calibrate -var P 7 -var disks $d -log none -screen none; done
+/usr/bin/python3 "$top/tools/calibrate_dem.py" calibrate.7.1.dat calibrate.7.2.dat dem-stiffness.7.include > /dev/null
+for run in a b; do
+  "$lmp" -in in.jamming-dem "${scene[@]}" -log none -screen none && mv jamming-dem.dat "dem.1.$run.dat"
+done
+"${compare[@]}" --exact dem.1.a.dat dem.1.b.dat
+"${two[@]}" -in in.jamming-dem "${scene[@]}" -log none -screen none && mv jamming-dem.dat dem.2.dat
+"${compare[@]}" dem.1.a.dat dem.2.dat --tolerance 0.01
+echo "reproduce_jamming: passed"
