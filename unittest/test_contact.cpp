@@ -404,14 +404,22 @@ TEST(Pressure, ColumnOfDisksBetweenWalls)
             "variable top equal " + std::to_string(pitch + reach) + "-v_travel",
             "variable bottom equal -v_top", "fix walls all sphgran/wall ylo v_bottom yhi v_top",
             "compute p all sphgran/pressure contact walls",
+            "compute z all sphgran/coord contact rattler 2 walls walls",
             "fix avg all ave/time 1 2000 7000 c_p[*] f_walls[3] f_walls[4]", "run 7000"});
+  // two disk-disk and two disk-wall contacts hold the column (no rattlers at 2)
+  EXPECT_EQ(lmp.equal("c_z[4]"), 2.0);
+  EXPECT_EQ(lmp.equal("c_z[5]"), 2.0);
+  EXPECT_NEAR(lmp.equal("c_z[2]"), 8.0 / 3.0, 1e-12);
   const double wall_yy = lmp.equal("f_avg[2]"), network_yy = lmp.equal("f_avg[6]");
-  const double force = 0.5 * (lmp.equal("f_avg[9]") + lmp.equal("f_avg[10]"));
+  const double force = 0.5 * (lmp.equal("f_avg[13]") + lmp.equal("f_avg[14]"));
   const double top = lmp.equal("v_top");
   const double area = 2.0 * top * 0.024;    // between the walls, across the box
   EXPECT_NEAR(wall_yy, -force * 2.0 * top / area, 1e-9 * force * 2.0 * top / area);
   EXPECT_LT(wall_yy, 0.0);
   EXPECT_NEAR(network_yy / wall_yy, 1.0, 0.01);
+  // at rest the kinetic stress is small: network plus kinetic pressure is the wall's
+  EXPECT_LT(std::fabs(lmp.equal("f_avg[10]")), 1e-3 * std::fabs(wall_yy));
+  EXPECT_NEAR(lmp.equal("f_avg[12]") / lmp.equal("f_avg[4]"), 1.0, 0.01);
   EXPECT_NEAR(lmp.equal("f_avg[1]"), 0.0, 1e-12);                  // no x walls
   EXPECT_NEAR(lmp.equal("f_avg[5]"), 0.0, 1e-3 * std::fabs(network_yy));    // column stays straight
   EXPECT_NEAR(lmp.equal("f_avg[4]"), -0.5 * wall_yy, 1e-12 * std::fabs(wall_yy));
@@ -440,4 +448,36 @@ TEST(Coordination, DemPairsFromPropertyLocal)
   EXPECT_NEAR(lmp.equal("c_z[1]"), 26.0 / 9.0, 1e-12);
   EXPECT_NEAR(lmp.equal("c_z[3]"), 2.0 / 9.0, 1e-12);
   EXPECT_NEAR(lmp.equal("c_z[2]"), 24.0 / 7.0, 1e-12);
+
+  // a granular wall touching the hanging disk: with rattler 2 its wall
+  // contact holds it; only the far disk is a rattler
+  lmp.cmds({"region right plane 4.975 0 0 -1 0 0",
+            "fix right all wall/gran/region granular hooke 1e3 0.5 tangential linear_nohistory 0 0 "
+            "region right contacts",
+            "variable walls atom f_right[1]",
+            "compute zw all sphgran/coord pairs c_touching rattler 2 walls v_walls",
+            "thermo_style custom step c_zw[1]", "run 0"});
+  EXPECT_EQ(lmp.equal("c_zw[5]"), 1.0);
+  EXPECT_NEAR(lmp.equal("c_zw[1]"), 2.0 * 14.0 / 9.0, 1e-12);
+  EXPECT_NEAR(lmp.equal("c_zw[3]"), 1.0 / 9.0, 1e-12);
+  EXPECT_NEAR(lmp.equal("c_zw[2]"), 2.0 * 14.0 / 8.0, 1e-12);
+}
+
+// A disk gliding through a walled container without touching anything: no
+// wall or network stress, and the kinetic stress is -M v v / A exactly.
+TEST(Pressure, KineticStressOfAMovingDisk)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(19, ""));
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1", "velocity all set 3.0 -4.0 0",
+            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+            "fix walls all sphgran/wall xlo -0.015 xhi 0.015 ylo -0.01 yhi 0.01",
+            "compute p all sphgran/pressure contact walls", "thermo_style custom step c_p[9]", "run 10"});
+  const double mass = lmp.equal("mass(all)"), area = 0.03 * 0.02;
+  EXPECT_NEAR(lmp.equal("c_p[9]"), -mass * 9.0 / area, 1e-9 * mass * 9.0 / area);
+  EXPECT_NEAR(lmp.equal("c_p[10]"), -mass * 16.0 / area, 1e-9 * mass * 16.0 / area);
+  EXPECT_NEAR(lmp.equal("c_p[11]"), mass * 12.0 / area, 1e-9 * mass * 12.0 / area);
+  EXPECT_NEAR(lmp.equal("c_p[12]"), mass * 12.5 / area, 1e-9 * mass * 12.5 / area);
+  EXPECT_EQ(lmp.equal("c_p[4]"), 0.0);
+  EXPECT_EQ(lmp.equal("c_p[8]"), 0.0);
 }

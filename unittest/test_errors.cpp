@@ -159,6 +159,12 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "compute z all sphgran/coord pairs touching", "pairs needs c_<compute ID>");
   expect_error(with(scene, {"compute z all sphgran/coord pairs c_nothing", "thermo_style custom step c_z[1]"}),
                "run 0", "nothing is not a local compute with two columns of atom IDs");
+  expect_error(scene, "compute z all sphgran/coord c walls", "walls needs a value");
+  expect_error(scene, "compute z all sphgran/coord c walls v_w", "walls needs the ID of a fix sphgran/wall");
+  expect_error(scene, "compute z all sphgran/coord pairs c_t walls w", "walls needs v_<name>");
+  expect_error(with(scene, {"fix c all sphgran/contact", "compute z all sphgran/coord c walls int",
+                            "thermo_style custom step c_z[1]"}),
+               "run 0", "int is not the ID of a fix sphgran/wall");
   expect_error(scene, "compute phi all sphgran/phi", "Illegal compute sphgran/phi");
   expect_error(with(scene, {"compute phi all sphgran/phi int", "thermo_style custom step c_phi[1]"}),
                "run 0", "int is not the ID of a fix sphgran/wall");

@@ -306,7 +306,7 @@ TEST(CyclicProtocol, CompressHoldExpandHold)
 TEST(Coordination, RattlersRemovedIteratively)
 {
   // a ring of four disks: everyone has 2 < 3 contacts, all rattlers
-  auto z = coordination(4, {{0, 1}, {1, 2}, {2, 3}, {3, 0}}, 3);
+  auto z = coordination(4, {{0, 1}, {1, 2}, {2, 3}, {3, 0}}, {}, 3);
   EXPECT_DOUBLE_EQ(z.mean, 2.0);
   EXPECT_DOUBLE_EQ(z.rattler_fraction, 1.0);
   EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 0.0);
@@ -318,16 +318,36 @@ TEST(Coordination, RattlersRemovedIteratively)
     c.emplace_back(k, k % 6 + 1);
   }
   c.emplace_back(1, 7);
-  z = coordination(8, c, 3);
+  z = coordination(8, c, {}, 3);
   EXPECT_DOUBLE_EQ(z.contacts, 13.0);
   EXPECT_DOUBLE_EQ(z.mean, 26.0 / 8.0);
   EXPECT_DOUBLE_EQ(z.rattler_fraction, 1.0 / 8.0);
   EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 24.0 / 7.0);
   // a chain hanging on the cluster is peeled off disk by disk
   c.emplace_back(7, 8);
-  z = coordination(9, c, 3);
+  z = coordination(9, c, {}, 3);
   EXPECT_DOUBLE_EQ(z.rattler_fraction, 2.0 / 9.0);
   EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 24.0 / 7.0);
+}
+
+TEST(Coordination, WallsHoldDisksAndCountAsContacts)
+{
+  // a row of three disks between two walls: 0 and 2 touch a wall and their
+  // neighbour; without the walls all three are rattlers
+  const std::vector<std::pair<int, int>> row = {{0, 1}, {1, 2}};
+  auto z = coordination(3, row, {}, 2);
+  EXPECT_DOUBLE_EQ(z.rattler_fraction, 1.0);
+  z = coordination(3, row, {1, 0, 1}, 2);
+  EXPECT_DOUBLE_EQ(z.rattler_fraction, 0.0);
+  EXPECT_DOUBLE_EQ(z.wall_contacts, 2.0);
+  EXPECT_DOUBLE_EQ(z.mean, 2.0 * 4.0 / 3.0);    // four constraints on three disks
+  EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 2.0 * 4.0 / 3.0);
+  // a fourth disk touching only a wall is still a rattler, and its wall
+  // contact leaves with it
+  z = coordination(4, row, {1, 0, 1, 1}, 2);
+  EXPECT_DOUBLE_EQ(z.rattler_fraction, 0.25);
+  EXPECT_DOUBLE_EQ(z.mean, 2.0 * 5.0 / 4.0);
+  EXPECT_DOUBLE_EQ(z.mean_without_rattlers, 2.0 * 4.0 / 3.0);
 }
 
 TEST(BondOrder, HexagonalCrystalIsOneAndRandomCentresAreNot)

@@ -8,11 +8,15 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_sphgran_contact.h"
+#include "fix_sphgran_wall.h"
+#include "input.h"
 #include "modify.h"
 #include "sphgran_coordination.h"
 #include "update.h"
+#include "variable.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <utility>
 #include <vector>
@@ -25,11 +29,13 @@ using namespace LAMMPS_NS;
 ------------------------------------------------------------------------- */
 
 ComputeSPHGranCoord::ComputeSPHGranCoord(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), contact(nullptr), pairs(nullptr), pairs_mode(0), min_contacts(3)
+    Compute(lmp, narg, arg), contact(nullptr), pairs(nullptr), wall(nullptr), pairs_mode(0),
+    min_contacts(3), wall_variable(-1)
 {
-  const char *usage = "use 'compute ID all sphgran/coord <ID of fix sphgran/contact> [rattler N]' "
-                      "or 'compute ID all sphgran/coord pairs c_<ID of compute property/local "
-                      "patom1 patom2 cutoff radius> [rattler N]'";
+  const char *usage = "use 'compute ID all sphgran/coord <ID of fix sphgran/contact> [rattler N] "
+                      "[walls <ID of fix sphgran/wall>]' or 'compute ID all sphgran/coord pairs "
+                      "c_<ID of compute property/local patom1 patom2 cutoff radius> [rattler N] "
+                      "[walls v_<atom-style variable>]'";
   int iarg = 4;
   if (narg >= 5 && strcmp(arg[3], "pairs") == 0) {
     if (strncmp(arg[4], "c_", 2) != 0)
@@ -42,18 +48,30 @@ ComputeSPHGranCoord::ComputeSPHGranCoord(LAMMPS *lmp, int narg, char **arg) :
   } else {
     error->all(FLERR, "Illegal compute sphgran/coord command: {}", usage);
   }
-  if (narg == iarg + 2) {
-    if (strcmp(arg[iarg], "rattler") != 0)
-      error->all(FLERR, "Unknown compute sphgran/coord keyword: {} (expected rattler)", arg[iarg]);
-    min_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-    if (min_contacts < 1) error->all(FLERR, "Compute sphgran/coord: rattler N must be >= 1");
-  } else if (narg != iarg) {
-    error->all(FLERR, "Illegal compute sphgran/coord command: {}", usage);
+  while (iarg < narg) {
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Compute sphgran/coord keyword {} needs a value: {}", arg[iarg], usage);
+    if (strcmp(arg[iarg], "rattler") == 0) {
+      min_contacts = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (min_contacts < 1) error->all(FLERR, "Compute sphgran/coord: rattler N must be >= 1");
+    } else if (strcmp(arg[iarg], "walls") == 0) {
+      wall_id = arg[iarg + 1];
+      if (pairs_mode && strncmp(arg[iarg + 1], "v_", 2) != 0)
+        error->all(FLERR, "Compute sphgran/coord pairs: walls needs v_<name>, an atom-style "
+                          "variable with the number of wall contacts of each atom");
+      if (!pairs_mode && strncmp(arg[iarg + 1], "v_", 2) == 0)
+        error->all(FLERR, "Compute sphgran/coord: walls needs the ID of a fix sphgran/wall for "
+                          "SPH disks (v_name is for pairs)");
+    } else {
+      error->all(FLERR, "Unknown compute sphgran/coord keyword: {} (expected rattler or walls)",
+                 arg[iarg]);
+    }
+    iarg += 2;
   }
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   extvector = 0;
-  vector = new double[4];
+  vector = new double[5];
 }
 
 ComputeSPHGranCoord::~ComputeSPHGranCoord()
@@ -77,6 +95,44 @@ void ComputeSPHGranCoord::init()
       error->all(FLERR, "Compute sphgran/coord: {} is not the ID of a fix sphgran/contact",
                  source_id);
   }
+  if (wall_id.empty()) return;
+  if (pairs_mode) {
+    wall_variable = input->variable->find(wall_id.c_str() + 2);
+    if (wall_variable < 0 || !input->variable->atomstyle(wall_variable))
+      error->all(FLERR, "Compute sphgran/coord: {} is not an atom-style variable", wall_id);
+  } else {
+    wall = dynamic_cast<FixSPHGranWall *>(modify->get_fix_by_id(wall_id));
+    if (!wall)
+      error->all(FLERR, "Compute sphgran/coord: {} is not the ID of a fix sphgran/wall", wall_id);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   wall contacts per disk ID (index up to max_id), on rank 0
+------------------------------------------------------------------------- */
+
+std::vector<int> ComputeSPHGranCoord::gather_wall_contacts(tagint max_id)
+{
+  std::vector<int> count;
+  if (wall) {
+    const auto touching = wall->touching_disks();
+    if (comm->me == 0) {
+      count.assign(max_id + 1, 0);
+      for (const auto &t : touching)
+        if (t.first <= max_id) count[t.first]++;
+    }
+    return count;
+  }
+  // DEM: an atom-style variable counts each atom's wall contacts
+  std::vector<double> value(std::max(atom->nlocal, 1), 0.0);
+  input->variable->compute_atom(wall_variable, igroup, value.data(), 1, 0);
+  std::vector<int> local(max_id + 1, 0);
+  count.assign(max_id + 1, 0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && atom->tag[i] <= max_id)
+      local[atom->tag[i]] = (int) std::lround(value[i]);
+  MPI_Reduce(local.data(), count.data(), (int) max_id + 1, MPI_INT, MPI_SUM, 0, world);
+  return count;
 }
 
 /* ----------------------------------------------------------------------
@@ -113,8 +169,9 @@ void ComputeSPHGranCoord::gather_pair_rows(std::vector<std::pair<tagint, tagint>
 }
 
 /* ----------------------------------------------------------------------
-   1: mean contacts per disk, 2: the same without rattlers, 3: rattler
-   fraction, 4: number of disk contacts. Disks are the molecule IDs in use
+   1: Z = 2 x contacts (disk-disk and disk-wall) / disks, 2: the same
+   without rattlers, 3: rattler fraction, 4: disk-disk contacts, 5:
+   disk-wall contacts. Disks are the molecule IDs in use
    (SPH) or the atoms of the group (pairs).
 ------------------------------------------------------------------------- */
 
@@ -138,21 +195,28 @@ void ComputeSPHGranCoord::compute_vector()
     if (atom->mask[i] & groupbit) present_local[disk_of[i]] = 1;
   MPI_Allreduce(present_local.data(), present.data(), (int) max_id + 1, MPI_INT, MPI_MAX, world);
 
+  std::vector<int> walls_of;
+  if (!wall_id.empty()) walls_of = gather_wall_contacts(max_id);
+
   if (comm->me == 0) {
-    std::vector<int> index(max_id + 1, -1);
+    std::vector<int> index(max_id + 1, -1), wall_contacts;
     int ndisks = 0;
     for (tagint d = 1; d <= max_id; d++)
-      if (present[d]) index[d] = ndisks++;
+      if (present[d]) {
+        index[d] = ndisks++;
+        if (!walls_of.empty()) wall_contacts.push_back(walls_of[d]);
+      }
     std::vector<std::pair<int, int>> within;
     within.reserve(touching.size());
     for (const auto &c : touching)
       if (c.first <= max_id && c.second <= max_id && index[c.first] >= 0 && index[c.second] >= 0)
         within.emplace_back(index[c.first], index[c.second]);
-    const auto z = SPHGRAN::coordination(ndisks, within, min_contacts);
+    const auto z = SPHGRAN::coordination(ndisks, within, wall_contacts, min_contacts);
     vector[0] = z.mean;
     vector[1] = z.mean_without_rattlers;
     vector[2] = z.rattler_fraction;
     vector[3] = z.contacts;
+    vector[4] = z.wall_contacts;
   }
-  MPI_Bcast(vector, 4, MPI_DOUBLE, 0, world);
+  MPI_Bcast(vector, 5, MPI_DOUBLE, 0, world);
 }

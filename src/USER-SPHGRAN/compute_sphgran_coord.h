@@ -31,12 +31,15 @@ class ComputeSPHGranCoord : public Compute {
   void compute_vector() override;
 
  private:
-  std::string source_id;
+  std::string source_id, wall_id;
   class FixSPHGranContact *contact;    // SPH disks, or
   class Compute *pairs;                // rows of two atom IDs, one row per touching pair
+  class FixSPHGranWall *wall;          // walls of SPH disks, or
   int pairs_mode, min_contacts;
+  int wall_variable;                   // an atom-style variable: wall contacts of a DEM atom
 
   void gather_pair_rows(std::vector<std::pair<tagint, tagint>> &touching);
+  std::vector<int> gather_wall_contacts(tagint max_id);
 };
 
 

@@ -5,6 +5,7 @@
 
 #include "compute_sphgran_pressure.h"
 
+#include "atom.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -16,7 +17,7 @@
 using namespace LAMMPS_NS;
 
 namespace {
-enum { WALL_XX = 0, WALL_YY, WALL_XY, WALL_P, NET_XX, NET_YY, NET_XY, NET_P, NVALUES };
+enum { WALL_XX = 0, WALL_YY, WALL_XY, WALL_P, NET_XX, NET_YY, NET_XY, NET_P, KIN_XX, KIN_YY, KIN_XY, TOTAL_P, NVALUES };
 }
 
 /* ----------------------------------------------------------------------
@@ -64,7 +65,11 @@ void ComputeSPHGranPressure::init()
    disk-wall contact adds f (x_c - x_d), the wall's Eq. 44 term less the
    push times the disk centre. Stresses are tension positive; the
    pressures are minus half the trace (2D), compression positive. In static
-   equilibrium the two agree exactly.
+   equilibrium the two agree exactly. 9-11: the kinetic stress
+   -(1/A) sum_i m_i v_i v_i of the group's particles (disk motion and
+   vibration: the momentum the walls also receive), 12: the pressure of
+   network plus kinetic stress, which the wall pressure equals on time
+   average in any stationary state (virial theorem), at rest or not.
 ------------------------------------------------------------------------- */
 
 void ComputeSPHGranPressure::compute_vector()
@@ -91,4 +96,17 @@ void ComputeSPHGranPressure::compute_vector()
   for (int k = 0; k < 3; k++)
     vector[NET_XX + k] = (network[k] - wall_on_centres[k]) / area + vector[WALL_XX + k];
   vector[NET_P] = -0.5 * (vector[NET_XX] + vector[NET_YY]);
+
+  double local[3] = {0.0, 0.0, 0.0}, kinetic[3];
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double m = atom->rmass[i];
+    local[0] += m * v[i][0] * v[i][0];
+    local[1] += m * v[i][1] * v[i][1];
+    local[2] += m * v[i][0] * v[i][1];
+  }
+  MPI_Allreduce(local, kinetic, 3, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 3; k++) vector[KIN_XX + k] = -kinetic[k] / area;
+  vector[TOTAL_P] = vector[NET_P] - 0.5 * (vector[KIN_XX] + vector[KIN_YY]);
 }

@@ -17,6 +17,7 @@
 #include "update.h"
 #include "variable.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -230,7 +231,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
       f[i][1] += push * n_w.y;
       wall_force[k] += push;
       wall_moment[k] += push * x[i][k < 2 ? 1 : 0];
-      pushes.push_back({i, push * n_w.x, push * n_w.y});
+      pushes.push_back({i, k, push * n_w.x, push * n_w.y});
     }
   }
 }
@@ -295,6 +296,36 @@ void FixSPHGranWall::disk_centre_moments(const std::vector<double> &centres, dou
     local[2] += 0.5 * (p.fx * centre[1] + p.fy * centre[0]);
   }
   MPI_Allreduce(local, moment, 3, MPI_DOUBLE, MPI_SUM, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::vector<std::pair<tagint, int>> FixSPHGranWall::touching_disks()
+{
+  std::vector<tagint> mine;
+  mine.reserve(2 * pushes.size());
+  for (const auto &p : pushes) {
+    mine.push_back(atom->molecule[p.atom]);
+    mine.push_back(p.face);
+  }
+  const int nmine = (int) mine.size();
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  int total = 0;
+  if (comm->me == 0)
+    for (int p = 0; p < comm->nprocs; p++) {
+      offsets[p] = total;
+      total += counts[p];
+    }
+  std::vector<tagint> all(std::max(total, 1));
+  MPI_Gatherv(mine.data(), nmine, MPI_LMP_TAGINT, all.data(), counts.data(), offsets.data(),
+              MPI_LMP_TAGINT, 0, world);
+  std::vector<std::pair<tagint, int>> touching;
+  if (comm->me != 0) return touching;
+  for (int r = 0; r < total; r += 2) touching.emplace_back(all[r], (int) all[r + 1]);
+  std::sort(touching.begin(), touching.end());
+  touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
+  return touching;
 }
 
 /* ----------------------------------------------------------------------

@@ -14,6 +14,7 @@ FixStyle(sphgran/wall,FixSPHGranWall);
 #include "fix.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -41,6 +42,8 @@ class FixSPHGranWall : public Fix {
   // (x) the centre of the particle's disk (centres indexed by molecule ID,
   // as FixSPHGranContact::disk_centres): xx, yy, xy symmetrised; collective
   void disk_centre_moments(const std::vector<double> &centres, double *moment);
+  // the (disk, wall) pairs in contact in the last step, each once, on rank 0
+  std::vector<std::pair<tagint, int>> touching_disks();
 
  private:
   static constexpr int NFACES = 4;    // xlo, xhi, ylo, yhi
@@ -54,7 +57,7 @@ class FixSPHGranWall : public Fix {
   double wall_force[NFACES], wall_force_all[NFACES];
   double wall_moment[NFACES];    // sum of push times the coordinate along the wall
   struct Push {
-    int atom;
+    int atom, face;
     double fx, fy;
   };
   std::vector<Push> pushes;    // of the last step, for the contact-network stress

@@ -14,21 +14,32 @@ namespace SPHGRAN {
 
 struct Coordination {
   double mean = 0.0, mean_without_rattlers = 0.0, rattler_fraction = 0.0, contacts = 0.0;
+  double wall_contacts = 0.0;
 };
 
-// contacts: pairs of disk indices in [0, ndisks), each contact once
+// contacts: pairs of disk indices in [0, ndisks), each contact once;
+// wall_contacts: per disk, the walls it touches (empty: no walls). A wall
+// is a fixed body: its contacts hold a disk (they count toward the
+// min_contacts of the rattler test) and are never removed. Z counts every
+// contact, disk-disk or disk-wall, as one constraint: Z = 2 x contacts /
+// disks, which is 2d = 4 for an isostatic frictionless packing in 2D with
+// or without walls.
 inline Coordination coordination(int ndisks, const std::vector<std::pair<int, int>> &contacts,
-                                 int min_contacts)
+                                 const std::vector<int> &wall_contacts, int min_contacts)
 {
   Coordination c;
   if (ndisks == 0) return c;
   std::vector<int> degree(ndisks, 0);
+  if (!wall_contacts.empty()) degree = wall_contacts;
+  int walls = 0;
+  for (int d = 0; d < ndisks; d++) walls += degree[d];
   for (const auto &p : contacts) {
     degree[p.first]++;
     degree[p.second]++;
   }
   c.contacts = (double) contacts.size();
-  c.mean = 2.0 * contacts.size() / ndisks;
+  c.wall_contacts = walls;
+  c.mean = 2.0 * (contacts.size() + walls) / ndisks;
 
   std::vector<char> rattler(ndisks, 0);
   bool changed = true;
@@ -45,7 +56,11 @@ inline Coordination coordination(int ndisks, const std::vector<std::pair<int, in
       }
   }
   int remaining = 0, remaining_contacts = 0;
-  for (int d = 0; d < ndisks; d++) remaining += !rattler[d];
+  for (int d = 0; d < ndisks; d++)
+    if (!rattler[d]) {
+      remaining++;
+      if (!wall_contacts.empty()) remaining_contacts += wall_contacts[d];
+    }
   for (const auto &p : contacts) remaining_contacts += !rattler[p.first] && !rattler[p.second];
   c.rattler_fraction = 1.0 - (double) remaining / ndisks;
   c.mean_without_rattlers = remaining ? 2.0 * remaining_contacts / remaining : 0.0;
