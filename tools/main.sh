@@ -59,8 +59,8 @@ else
 fi
 
 cd "$out/jamming-dem"
-for f in in.calibrate in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
-stamp=$(fingerprint in.calibrate in.jamming-dem "$top/tools/calibrate_dem.py" ../jamming/stamp)
+for f in in.calibrate in.restitution in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
+stamp=$(fingerprint in.calibrate in.restitution in.jamming-dem "$top/tools/calibrate_dem.py" ../jamming/stamp)
 if unchanged "$stamp"; then
   echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
 else
@@ -68,6 +68,7 @@ else
   for d in 1 2; do "$build/lmp" -in in.calibrate -var P "$p" -var disks $d -log "log.calibrate.$d" > /dev/null; done
   /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" \
     --figure "$out/dem-calibration.png"
+  "$build/lmp" -in in.restitution -var P "$p" -var speed "$(value_of speed 0.75)" -log log.restitution | grep "^restitution:"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time"

@@ -34,8 +34,9 @@ done
 "${compare[@]}" sph.1.a.dat sph.2.dat --tolerance 0.01
 
 cd "$work/jamming-dem"
-for f in in.calibrate in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
+for f in in.calibrate in.restitution in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
 for d in 1 2; do "$lmp" -in in.calibrate -var P 7 -var disks $d -log none -screen none; done
+"$lmp" -in in.restitution -var P 7 -var speed 5 -log none -screen none
 /usr/bin/python3 "$top/tools/calibrate_dem.py" calibrate.7.1.dat calibrate.7.2.dat dem-stiffness.7.include > /dev/null
 for run in a b; do
   "$lmp" -in in.jamming-dem "${scene[@]}" -log none -screen none && mv jamming-dem.dat "dem.1.$run.dat"

@@ -21,8 +21,9 @@ rows=$(grep -cv '^#' jamming.dat)
 [ "$rows" -gt 10 ] || { echo "smoke_jamming: only $rows rows in jamming.dat" >&2; exit 1; }
 
 cd "$work/jamming-dem"
-for f in in.calibrate in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
+for f in in.calibrate in.restitution in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
 for d in 1 2; do "$lmp" -in in.calibrate -var P 7 -var disks $d -log none -screen none; done
+"$lmp" -in in.restitution -var P 7 -var speed 5 -log none -screen none
 /usr/bin/python3 "$top/tools/calibrate_dem.py" calibrate.7.1.dat calibrate.7.2.dat dem-stiffness.7.include
 "$lmp" -in in.jamming-dem "${fast[@]}" -log log.lammps -screen none
 dem_rows=$(grep -cv '^#' jamming-dem.dat)
