@@ -122,6 +122,7 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "fix c all sphgran/contact every 0", "every must be >= 1");
   expect_error(scene, "fix c all sphgran/contact critical_angle 200", "critical_angle must be in");
   expect_error(scene, "fix c all sphgran/contact frobnicate 1", "Unknown fix sphgran/contact keyword");
+  expect_error(scene, "fix c all sphgran/contact interior maybe", "Expected boolean parameter");
   expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
   expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
   expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");

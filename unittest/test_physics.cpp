@@ -401,3 +401,24 @@ TEST(BondOrder, HexagonalCrystalIsOneAndRandomCentresAreNot)
   EXPECT_LT(order.local_mean, 0.6);
   EXPECT_LT(order.global, 0.05);
 }
+
+TEST(Contact, InteriorParticlesMeetABoundaryParticleAlongItsNormal)
+{
+  const Vec2 n_i = {1.0, 0.0}, n_j = {-0.6, -0.8}, r_ij = {0.5, 0.1};
+  const double cos_critical = std::cos(70.0 * M_PI / 180.0);
+  Vec2 n_av, expected;
+  ASSERT_TRUE(contact_normal(true, true, n_i, n_j, r_ij, cos_critical, n_av));
+  ASSERT_TRUE(average_normal(n_i, n_j, r_ij, cos_critical, expected));
+  EXPECT_EQ(n_av.x, expected.x);
+  EXPECT_EQ(n_av.y, expected.y);
+  // an intruding boundary particle i and an interior particle j: i's normal
+  ASSERT_TRUE(contact_normal(true, false, n_i, {0.0, 0.0}, r_ij, cos_critical, n_av));
+  EXPECT_EQ(n_av.x, 1.0);
+  EXPECT_EQ(n_av.y, 0.0);
+  // the other way round: minus j's normal, still from i's side to j's
+  ASSERT_TRUE(contact_normal(false, true, {0.0, 0.0}, n_j, r_ij, cos_critical, n_av));
+  EXPECT_DOUBLE_EQ(n_av.x, 0.6);
+  EXPECT_DOUBLE_EQ(n_av.y, 0.8);
+  // two interior particles never touch
+  EXPECT_FALSE(contact_normal(false, false, n_i, n_j, r_ij, cos_critical, n_av));
+}

@@ -37,7 +37,7 @@ enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)),
-    area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
+    interior(1), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
     stats{0.0, 0.0, 0.0}, detect_now(1)
 {
   if (strcmp(group->names[igroup], "all") != 0)
@@ -56,6 +56,11 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 3;
   while (iarg < narg) {
     if (iarg + 1 >= narg) error->all(FLERR, "Fix sphgran/contact: keyword {} needs a value", arg[iarg]);
+    if (strcmp(arg[iarg], "interior") == 0) {
+      interior = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+      continue;
+    }
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "threshold") == 0) {
       if (value <= 0.0 || value >= 1.0)
@@ -75,7 +80,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix sphgran/contact keyword: {} (expected threshold, critical_angle, "
-                 "area, every)",
+                 "area, every, interior)",
                  arg[iarg]);
     }
     iarg += 2;
@@ -197,7 +202,8 @@ void FixSPHGranContact::post_force(int vflag)
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    if (boundary[i][FLAG] == 0.0) continue;
+    const bool i_boundary = boundary[i][FLAG] != 0.0;
+    if (!i_boundary && !interior) continue;
     const int itype = type[i];
     const Material &mat_i = pair->material(itype);
     const double d_i = pair->particle_spacing(itype);
@@ -206,7 +212,9 @@ void FixSPHGranContact::post_force(int vflag)
 
     for (int jj = 0; jj < numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (boundary[j][FLAG] == 0.0 || molecule[j] == molecule[i]) continue;
+      const bool j_boundary = boundary[j][FLAG] != 0.0;
+      if (molecule[j] == molecule[i] || !(i_boundary || j_boundary)) continue;
+      if (!(i_boundary && j_boundary) && !interior) continue;
       const int jtype = type[j];
       const double d_j = pair->particle_spacing(jtype);
       const Vec2 r_ij = {x[j][0] - x[i][0], x[j][1] - x[i][1]};
@@ -215,7 +223,7 @@ void FixSPHGranContact::post_force(int vflag)
 
       Vec2 n_av;
       const Vec2 n_j = {boundary[j][NORMAL_X], boundary[j][NORMAL_Y]};
-      if (!average_normal(n_i, n_j, r_ij, cos_critical, n_av)) continue;
+      if (!contact_normal(i_boundary, j_boundary, n_i, n_j, r_ij, cos_critical, n_av)) continue;
       const double depth = penetration(d_i, d_j, r_ij, n_av);
       if (depth <= 0.0) continue;
       const double rate =

@@ -61,6 +61,7 @@ class FixSPHGranContact : public Fix {
  private:
   double threshold;        // colour below this marks a boundary particle
   double cos_critical;     // cos of the critical angle of Eq. 41
+  int interior;            // boundary particles also meet the other disk's interior ones
   double area_factor;      // contact length A_i per boundary particle, in d0
   int every;               // steps between boundary re-detections
   double **boundary;       // per atom: flag (0/1), outward normal x, y

@@ -84,6 +84,29 @@ inline bool average_normal(const Vec2 &n_i, const Vec2 &n_j, const Vec2 &r_ij, d
   return true;
 }
 
+// The contact normal of a particle pair of two disks. Two boundary
+// particles: Eq. 41 (average_normal). Reading, beyond the paper: a boundary
+// particle that has slipped between the other disk's boundary particles
+// meets its interior particles, which have no normal; the pair then pushes
+// along the boundary particle's own normal (oriented from i's side to j's),
+// so that no particle passes into a neighbour disk unopposed. Returns false
+// when there is no contact normal (two interior particles, or Eq. 41 says
+// no).
+inline bool contact_normal(bool i_boundary, bool j_boundary, const Vec2 &n_i, const Vec2 &n_j,
+                           const Vec2 &r_ij, double cos_critical, Vec2 &n_av)
+{
+  if (i_boundary && j_boundary) return average_normal(n_i, n_j, r_ij, cos_critical, n_av);
+  if (i_boundary) {
+    n_av = n_i;
+    return true;
+  }
+  if (j_boundary) {
+    n_av = {-n_j.x, -n_j.y};
+    return true;
+  }
+  return false;
+}
+
 // Eq. 42: penetration (positive when the particles overlap along n_av) and
 // its rate. Reading: the signed projection r_ij . n_av replaces |r_ij . n_av|,
 // so that the penetration keeps growing if a particle passes the other's
