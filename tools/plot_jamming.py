@@ -36,7 +36,7 @@ from matplotlib.collections import LineCollection  # noqa: E402
 COLUMNS = {"TimeStep": "step", "f_cyc[3]": "cycle", "f_cyc[4]": "stage", "c_phi[1]": "phi", "v_phi": "phi",
            "c_phi[2]": "phi_sph", "c_z[1]": "z", "c_z[2]": "z_nr", "c_z[3]": "rattlers", "c_p[4]": "p_walls",
            "v_pwalls": "p_walls", "c_p[8]": "p_contacts", "v_pcontacts": "p_contacts",
-           "c_p[12]": "p_total", "v_ptotal": "p_total", "f_contact[3]": "penetration", "c_order[1]": "psi6", "c_order[2]": "psi6_local"}
+           "c_p[12]": "p_total", "v_ptotal": "p_total", "f_contact[3]": "penetration", "v_overlap": "overlap", "c_order[1]": "psi6", "c_order[2]": "psi6_local"}
 STAGES = {1: "compress", 2: "hold", 3: "expand", 4: "hold"}
 
 

@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""How cost grows: particle-steps per second of the SPH step against the
+particle count (about 1,000 to the paper's 146,400) and the rank count, with
+the memory LAMMPS reports per particle; MACHDYN smd/ulsph and smd/tlsph on
+the same lattices and LAMMPS GRANULAR on as many disks as the lattice has
+61-particle disks, side by side in the same invocation.
+
+Usage: run_scaling.py LMP [--repeats 3] [--ranks 1 2] [--sizes 32 64 128 200 382]
+A size is nx of the hex lattice of bench/throughput (ny = nx / 2, 2 nx ny
+particles: 1,024 to 145,924). LMP must contain MACHDYN (bash
+bench/scaling.sh builds one). Writes scaling.csv, scaling.md and
+scaling.png next to this script.
+"""
+import argparse
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DECKS = ["sphgran", "ulsph", "tlsph", "granular"]
+
+
+def run(lmp, deck, nx, steps, ranks):
+    cmd = [lmp, "-in", f"in.{deck}", "-log", "none", "-var", "steps", str(steps), "-var", "nx", str(nx),
+           "-var", "ny", str(nx // 2)]
+    if ranks > 1:
+        cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    out = subprocess.run(cmd, cwd=os.path.join(HERE, "throughput"), capture_output=True, text=True, env=env)
+    loop = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out.stdout)
+    memory = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes", out.stdout)
+    if out.returncode != 0 or not loop or not memory:
+        sys.exit(f"{deck} nx {nx} on {ranks} ranks failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}")
+    seconds, nsteps, natoms = float(loop[1]), int(loop[3]), int(loop[4])
+    bytes_per_particle = float(memory[-1]) * ranks * 2**20 / natoms
+    return natoms * nsteps / seconds, natoms, bytes_per_particle
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("lmp")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--ranks", type=int, nargs="+", default=[1, 2])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[32, 64, 128, 200, 382])
+    parser.add_argument("--decks", nargs="+", default=DECKS)
+    parser.add_argument("--output", default=os.path.join(HERE, "scaling"))
+    args = parser.parse_args()
+    lmp = os.path.abspath(args.lmp)
+    rates, atoms, memory = {}, {}, {}
+    for repeat in range(args.repeats):
+        for nx in args.sizes:
+            # fewer steps on the large lattices, so that every run lasts about a second
+            steps = max(10, int(4e6 / (2 * nx * (nx // 2))))
+            for ranks in args.ranks:
+                for deck in args.decks:
+                    rate, n, mem = run(lmp, deck, nx, steps if deck != "granular" else 20 * steps, ranks)
+                    rates.setdefault((deck, nx, ranks), []).append(rate)
+                    atoms[(deck, nx)] = n
+                    memory[(deck, nx, ranks)] = mem
+                    print(f"repeat {repeat + 1}: {deck:8s} nx {nx:4d} ({n:6d} atoms) {ranks} rank(s): "
+                          f"{rate / 1e6:.3f} M atom-steps/s, {mem:.0f} bytes/atom", flush=True)
+    median = {key: statistics.median(v) for key, v in rates.items()}
+    with open(args.output + ".csv", "w") as out:
+        out.write("method,nx,atoms,ranks,repeats,median_atom_steps_per_s,min,max,bytes_per_atom\n")
+        for (deck, nx, ranks), values in sorted(rates.items()):
+            out.write(f"{deck},{nx},{atoms[(deck, nx)]},{ranks},{len(values)},{median[(deck, nx, ranks)]:.6g},"
+                      f"{min(values):.6g},{max(values):.6g},{memory[(deck, nx, ranks)]:.0f}\n")
+    first = args.ranks[0]
+    lines = [f"Scaling, median of {args.repeats} interleaved runs ({time.strftime('%Y-%m-%d')}, "
+             f"{os.uname().nodename}, {os.cpu_count()} cores). Atoms: SPH particles, or DEM disks (granular).", "",
+             "| method | atoms | ranks | M atom-steps/s | vs ulsph | parallel efficiency | bytes/atom |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for deck in args.decks:
+        for nx in args.sizes:
+            for ranks in args.ranks:
+                m = median[(deck, nx, ranks)]
+                ulsph = median.get(("ulsph", nx, ranks))
+                vs = f"{m / ulsph:.2f}" if ulsph and deck != "granular" else "-"
+                eff = m / (ranks * median[(deck, nx, first)] / first)
+                lines.append(f"| {deck} | {atoms[(deck, nx)]} | {ranks} | {m / 1e6:.3f} | {vs} | {eff:.2f} | "
+                             f"{memory[(deck, nx, ranks)]:.0f} |")
+    open(args.output + ".md", "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for deck, marker in zip(args.decks, "osd^"):
+        for ranks, style in zip(args.ranks, ("-", "--", ":")):
+            n = [atoms[(deck, nx)] for nx in args.sizes]
+            left.plot(n, [median[(deck, nx, ranks)] / 1e6 for nx in args.sizes], marker + style,
+                      label=f"{deck}, {ranks} rank(s)")
+        right.plot([atoms[(deck, nx)] for nx in args.sizes], [memory[(deck, nx, first)] for nx in args.sizes],
+                   marker + "-", label=deck)
+    left.set_xscale("log")
+    left.set_yscale("log")
+    left.set_xlabel("atoms (SPH particles; DEM disks for granular)")
+    left.set_ylabel("M atom-steps/s")
+    left.legend(fontsize=7, ncol=2)
+    right.set_xscale("log")
+    right.set_xlabel("atoms")
+    right.set_ylabel(f"bytes per atom (LAMMPS estimate, {first} rank)")
+    right.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.output + ".png", dpi=110)
+
+
+if __name__ == "__main__":
+    main()
