@@ -45,19 +45,26 @@ RADIUS = 3.026e-3
 def classify(log_text):
     if "above the stable limit" in log_text:
         return "refused", np.nan
-    if re.search(r"runaway|non-finite|Lost atoms|ERROR", log_text):
+    if re.search(r"runaway|non-finite|Lost atoms", log_text):
         return "blown up", np.nan
-    rows, header = [], None
+    error = re.search(r"ERROR.*", log_text)
+    if error:    # anything else is a broken run, not a measurement
+        raise RuntimeError(f"stability: a cell failed to run: {error.group(0)}")
+    blocks, header = [], None    # thermo blocks of the log; the last is the collision
     for line in log_text.splitlines():
         fields = line.split()
         if fields[:2] == ["Step", "Time"]:
             header = fields
+            blocks.append((header, []))
             continue
         if header and len(fields) == len(header):
             try:
-                rows.append([float(v) for v in fields])
+                blocks[-1][1].append([float(v) for v in fields])
             except ValueError:
                 header = None
+        else:
+            header = None
+    header, rows = blocks[-1]
     data = np.array(rows)
     first, last = data[0], data[-1]
     penetration = data[:, header.index("f_contact[3]")].max()
@@ -75,8 +82,8 @@ def run_cell(lmp, particles, fraction, speed, options, threshold):
         subprocess.run([lmp, "-in", "in.impact", "-var", "P", str(particles), "-var", "speed", str(speed),
                         "-var", "fraction", str(fraction), "-var", "pair_options", options, "-var",
                         "threshold", str(threshold), "-log", log, "-screen", "none"],
-                       cwd=HERE, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
-        text = open(log).read() if os.path.exists(log) else "ERROR: no log"
+                       cwd=os.path.join(HERE, "stability"), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+        text = open(log).read() if os.path.exists(log) else "ERROR: LAMMPS wrote no log"
     return classify(text)
 
 
