@@ -47,7 +47,11 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=[32, 64, 128, 200, 382])
     parser.add_argument("--decks", nargs="+", default=DECKS)
     parser.add_argument("--output", default=os.path.join(HERE, "scaling"))
+    parser.add_argument("--plot-only", action="store_true", help="redraw scaling.png from scaling.csv")
     args = parser.parse_args()
+    if args.plot_only:
+        plot(args.output)
+        return
     lmp = os.path.abspath(args.lmp)
     rates, atoms, memory = {}, {}, {}
     for repeat in range(args.repeats):
@@ -85,30 +89,41 @@ def main():
     open(args.output + ".md", "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 
+    plot(args.output)
+
+
+def plot(output):
+    """scaling.png from scaling.csv: one colour per method, one line style per rank count."""
+    import csv
+
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    rows = list(csv.DictReader(open(output + ".csv")))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    ranks = sorted(set(int(r["ranks"]) for r in rows))
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
-    for deck, marker in zip(args.decks, "osd^"):
-        for ranks, style in zip(args.ranks, ("-", "--", ":")):
-            n = [atoms[(deck, nx)] for nx in args.sizes]
-            left.plot(n, [median[(deck, nx, ranks)] / 1e6 for nx in args.sizes], marker + style,
-                      label=f"{deck}, {ranks} rank(s)")
-        right.plot([atoms[(deck, nx)] for nx in args.sizes], [memory[(deck, nx, first)] for nx in args.sizes],
-                   marker + "-", label=deck)
-    left.set_xscale("log")
-    left.set_yscale("log")
-    left.set_xlabel("atoms (SPH particles; DEM disks for granular)")
+    for k, method in enumerate(methods):
+        colour = f"C{k}"
+        for rank, style in zip(ranks, ("-", "--", ":")):
+            mine = sorted((int(r["atoms"]), float(r["median_atom_steps_per_s"]), float(r["bytes_per_atom"]))
+                          for r in rows if r["method"] == method and int(r["ranks"]) == rank)
+            left.plot([m[0] for m in mine], [m[1] / 1e6 for m in mine], "o" + style, color=colour,
+                      label=f"{method}, {rank} rank(s)")
+            if rank == ranks[0]:
+                right.plot([m[0] for m in mine], [m[2] for m in mine], "o-", color=colour, label=method)
+    for ax in (left, right):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("atoms (SPH particles; DEM disks for granular)")
     left.set_ylabel("M atom-steps/s")
     left.legend(fontsize=7, ncol=2)
-    right.set_xscale("log")
-    right.set_xlabel("atoms")
-    right.set_ylabel(f"bytes per atom (LAMMPS estimate, {first} rank)")
+    right.set_ylabel(f"bytes per atom (LAMMPS estimate, {ranks[0]} rank)")
     right.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(args.output + ".png", dpi=110)
+    fig.savefig(output + ".png", dpi=110)
 
 
 if __name__ == "__main__":
