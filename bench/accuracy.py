@@ -1,0 +1,237 @@
+#!/usr/bin/env python3
+"""Speed against accuracy: for SPH disks of 19 to 127 particles (and the DEM
+twin where the measure applies), cost in core-seconds per simulated
+millisecond per disk against the error on
+  - the Brazilian test's centre stresses (examples/brazilian, closed form),
+  - the force-approach curve of a column of two disks squeezed between
+    walls (examples/jamming-dem/in.calibrate, the finest SPH as reference),
+  - P(phi) and Z(phi) of a small packing (100 disks) under one compression
+    (examples/jamming, the finest SPH that runs as reference): the mean
+    relative difference over phi bins of 0.01 from 0.85 to 0.918.
+The DEM twin has no stress inside a disk (no Brazilian point); on the
+force-approach curve it is the hooke line calibrated on the 19-particle
+disks, and its cost is the granular step of bench/scaling.csv.
+
+Usage: accuracy.py LMP OUT_DIR [--sizes 19 37 61 91 127] [--scaling bench/scaling.csv]
+                   [--packing 7 19 37 --dem-calibration out/jamming-dem]
+Writes accuracy.csv, accuracy.md and accuracy.png into OUT_DIR.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(TOP, "tools"))
+import brazilian  # noqa: E402
+import calibrate_dem  # noqa: E402
+
+
+def stage(deck, work):
+    text = open(deck).read()
+    text = text.replace("../disks/", os.path.join(TOP, "examples/disks/"))
+    text = text.replace("../../potentials/", os.path.join(TOP, "potentials/"))
+    path = os.path.join(work, os.path.basename(deck))
+    open(path, "w").write(text)
+    return path
+
+
+def run(lmp, deck, work, variables):
+    cmd = [lmp, "-in", deck, "-log", "log.lammps", "-screen", "none"]
+    for name, value in variables.items():
+        cmd += ["-var", name, str(value)]
+    subprocess.run(cmd, cwd=work, check=True, stdout=subprocess.DEVNULL)
+    log = open(os.path.join(work, "log.lammps")).read()
+    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log)
+    core_seconds = sum(float(l[0]) * int(l[1]) for l in loop)
+    steps = sum(int(l[2]) for l in loop)
+    return core_seconds, steps
+
+
+def packing_curve(series):
+    """Wall pressure and Z without rattlers of the first compression in phi bins."""
+    from plot_jamming import read_series
+
+    data = read_series(series)
+    mask = (data["cycle"] == 1) & (data["stage"] == 1)
+    edges = np.arange(0.85, 0.9181, 0.01)
+    phi = data["phi"][mask]
+    p = [data["p_walls"][mask][(phi >= lo) & (phi < hi)].mean() for lo, hi in zip(edges[:-1], edges[1:])]
+    z = [data["z_nr"][mask][(phi >= lo) & (phi < hi)].mean() for lo, hi in zip(edges[:-1], edges[1:])]
+    return np.array(p), np.array(z)
+
+
+def packing_rows(lmp, sizes, calibration):
+    """One compression of 100 disks by each SPH resolution and the DEM twin."""
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    two = ["mpirun", "-np", "2", "--oversubscribe", lmp]
+    scene = ["-var", "N", "100", "-var", "cycles", "1", "-var", "speed", "0.75"]
+    rows, curves = [], {}
+    with tempfile.TemporaryDirectory() as work:
+        jam, dem = os.path.join(work, "jamming"), os.path.join(work, "jamming-dem")
+        os.makedirs(jam)
+        os.makedirs(dem)
+        for deck in ("in.prepare", "in.jamming", "scene.include", "protocol.include"):
+            stage(os.path.join(TOP, "examples/jamming", deck), jam)
+        subprocess.run([lmp, "-in", "in.prepare", "-var", "N", "100", "-log", "none", "-screen", "none"],
+                       cwd=jam, check=True)
+        for n in sizes:
+            subprocess.run(two + ["-in", "in.jamming", "-var", "P", str(n), "-log", "log.lammps", "-screen", "none"]
+                           + scene, cwd=jam, check=True, env=env, stdout=subprocess.DEVNULL)
+            log = open(os.path.join(jam, "log.lammps")).read()
+            loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log)[-1]
+            dt = float(re.findall(r"^timestep\s+([0-9.eE+-]+)", log, re.M)[-1])
+            curves[f"SPH {n}"] = packing_curve(os.path.join(jam, "jamming.dat"))
+            rows.append((f"SPH {n}", float(loop[0]) * int(loop[1]) / (int(loop[2]) * dt * 1e3) / 100))
+        text = open(os.path.join(TOP, "examples/jamming-dem/in.jamming-dem")).read()
+        text = text.replace("../disks/", os.path.join(TOP, "examples/disks/")).replace("../jamming/", jam + "/")
+        open(os.path.join(dem, "in.jamming-dem"), "w").write(text)
+        for name in ("dem-stiffness.19.include", "restitution.19.include"):
+            shutil.copy(os.path.join(calibration, name), dem)
+        subprocess.run(two + ["-in", "in.jamming-dem", "-log", "log.lammps", "-screen", "none"] + scene, cwd=dem,
+                       check=True, env=env, stdout=subprocess.DEVNULL)
+        log = open(os.path.join(dem, "log.lammps")).read()
+        loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log)[-1]
+        dt = float(re.findall(r"^timestep\s+([0-9.eE+-]+)", log, re.M)[-1])
+        curves["DEM (calibrated on SPH 19)"] = packing_curve(os.path.join(dem, "jamming-dem.dat"))
+        rows.append(("DEM (calibrated on SPH 19)", float(loop[0]) * int(loop[1]) / (int(loop[2]) * dt * 1e3) / 100))
+    reference = curves[f"SPH {max(sizes)}"]
+    result = []
+    for method, cost in rows:
+        if method == f"SPH {max(sizes)}":
+            continue
+        p, z = curves[method]
+        ok = np.isfinite(p) & np.isfinite(reference[0]) & (reference[0] > 0)
+        p_error = float(np.mean(np.abs(p[ok] / reference[0][ok] - 1)))
+        z_ok = np.isfinite(z) & np.isfinite(reference[1]) & (reference[1] > 0)
+        z_error = float(np.mean(np.abs(z[z_ok] / reference[1][z_ok] - 1))) if z_ok.any() else float("nan")
+        result.append(dict(method=method, measure="P(phi)", error=p_error, cost=cost,
+                           detail=f"mean over {ok.sum()} bins of 0.01"))
+        result.append(dict(method=method, measure="Z(phi)", error=z_error, cost=cost,
+                           detail=f"mean over {z_ok.sum()} bins with a backbone in the reference"))
+    result.append(dict(method=f"SPH {max(sizes)}", measure="P(phi)", error=0.0,
+                       cost=dict(rows)[f"SPH {max(sizes)}"], detail="reference"))
+    return result
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("lmp")
+    parser.add_argument("out_dir")
+    parser.add_argument("--sizes", type=int, nargs="+", default=[19, 37, 61, 91, 127])
+    parser.add_argument("--scaling", default=os.path.join(HERE, "scaling.csv"))
+    parser.add_argument("--packing", type=int, nargs="*", default=[7, 19, 37])
+    parser.add_argument("--approach-max", type=float, default=50e-6,
+                        help="compare force-approach curves up to this approach (m): the 127-particle "
+                             "column yields beyond about 50 um")
+    parser.add_argument("--dem-calibration", default=os.path.join(TOP, "out", "jamming-dem"),
+                        help="folder with dem-stiffness.19.include and restitution.19.include")
+    args = parser.parse_args(argv)
+    os.makedirs(args.out_dir, exist_ok=True)
+    lmp = os.path.abspath(args.lmp)
+    rows = []
+    curves = {}
+    with tempfile.TemporaryDirectory() as work:
+        brazil = stage(os.path.join(TOP, "examples/brazilian/in.brazilian"), work)
+        column = stage(os.path.join(TOP, "examples/jamming-dem/in.calibrate"), work)
+        for n in args.sizes:
+            seconds, steps = run(lmp, brazil, work, {"N": n})
+            simulated_ms = steps * 1e-7 * 1e3          # both decks step 1e-7 s
+            cwd = os.getcwd()
+            os.chdir(work)
+            force, sxx, syy = brazilian.centre_stress(n)
+            os.chdir(cwd)
+            diameter = 2 * brazilian.RADIUS
+            err_xx = sxx / (2 * force / (math.pi * diameter)) - 1
+            err_yy = syy / (-6 * force / (math.pi * diameter)) - 1
+            rows.append(dict(method=f"SPH {n}", measure="brazilian", error=max(abs(err_xx), abs(err_yy)),
+                             detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}%",
+                             cost=seconds / simulated_ms))
+            seconds, steps = run(lmp, column, work, {"P": n, "disks": 2})
+            data = np.loadtxt(os.path.join(work, f"calibrate.{n}.2.dat"), comments="#")
+            curves[n] = (data[:, 1], data[:, 2])
+            rows.append(dict(method=f"SPH {n}", measure="force-approach", error=None, detail="",
+                             cost=seconds / (steps * 1e-7 * 1e3) / 2))
+            shutil.copy(os.path.join(work, f"calibrate.{n}.2.dat"), args.out_dir)
+    # the force-approach error against the finest SPH, from 10% of the range
+    # to where the reference column stays elastic
+    finest = max(args.sizes)
+    approach, reference = curves[finest]
+    upper = (approach > 0.1 * args.approach_max) & (approach <= args.approach_max)
+    for row in rows:
+        if row["measure"] == "force-approach":
+            n = int(row["method"].split()[1])
+            a, f = curves[n]
+            diff = np.interp(approach[upper], a, f) / reference[upper] - 1
+            row["error"] = float(np.max(np.abs(diff)))
+            row["detail"] = f"largest |F / F_{finest} - 1|, approach {1e6 * args.approach_max / 10:.0f}-{1e6 * args.approach_max:.0f} um"
+    if 19 in curves:
+        k = calibrate_dem.fit(os.path.join(args.out_dir, "calibrate.19.2.dat"))[2]
+        diff = k * approach[upper] / reference[upper] - 1
+        granular = None
+        if os.path.exists(args.scaling):
+            rates = [float(r["median_atom_steps_per_s"]) for r in csv.DictReader(open(args.scaling))
+                     if r["method"] == "granular" and r["ranks"] == "1"]
+            granular = min(rates) if rates else None
+        # one DEM disk a step of 6.4e-7 s (in.jamming-dem for 19-particle calibration)
+        cost = (1.0 / granular) / (6.4e-7 * 1e3) if granular else float("nan")
+        rows.append(dict(method="DEM (calibrated on SPH 19)", measure="force-approach",
+                         error=float(np.max(np.abs(diff))), detail=f"hooke line k = {k:.4g} N/m per m",
+                         cost=cost))
+
+    if args.packing:
+        rows += packing_rows(lmp, args.packing, args.dem_calibration)
+
+    with open(os.path.join(args.out_dir, "accuracy.csv"), "w", newline="") as out:
+        writer = csv.DictWriter(out, ["method", "measure", "error", "cost", "detail"])
+        writer.writeheader()
+        for row in rows:
+            writer.writerow(dict(row, error=f"{row['error']:.4g}", cost=f"{row['cost']:.4g}"))
+    lines = ["| method | measure | error | core-s per simulated ms per disk | detail |", "| --- | --- | --- | --- | --- |"]
+    lines += [f"| {r['method']} | {r['measure']} | {100 * r['error']:.1f}% | {r['cost']:.3g} | {r['detail']} |"
+              for r in rows]
+    open(os.path.join(args.out_dir, "accuracy.md"), "w").write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    reference = max(args.packing) if args.packing else None
+    fig, axes = plt.subplots(1, 4, figsize=(20, 4.2))
+    for ax, measure, title in zip(axes, ("brazilian", "force-approach", "P(phi)", "Z(phi)"),
+                                  ("Brazilian centre stresses (closed form)",
+                                   f"force-approach of two disks (reference: SPH {finest})",
+                                   f"P(phi), 100 disks, one compression (reference: SPH {reference})",
+                                   f"Z(phi), 100 disks, one compression (reference: SPH {reference})")):
+        mine = [r for r in rows if r["measure"] == measure and r["error"] > 0]
+        sph = [r for r in mine if r["method"].startswith("SPH")]
+        ax.plot([r["cost"] for r in sph], [100 * r["error"] for r in sph], "o-", label="SPH")
+        for r in sph:
+            ax.annotate(r["method"].split()[1], (r["cost"], 100 * r["error"]), fontsize=8,
+                        xytext=(4, 4), textcoords="offset points")
+        dem = [r for r in mine if r["method"].startswith("DEM") and math.isfinite(r["cost"])]
+        if dem:
+            ax.plot([r["cost"] for r in dem], [100 * r["error"] for r in dem], "s", color="C3", label=dem[0]["method"])
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("core-seconds per simulated ms per disk")
+        ax.set_ylabel("error (%)")
+        ax.set_title(title, fontsize=10)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out_dir, "accuracy.png"), dpi=110)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
