@@ -214,6 +214,9 @@ def main(argv=None):
                                    f"P(phi), 100 disks, one compression (reference: SPH {reference})",
                                    f"Z(phi), 100 disks, one compression (reference: SPH {reference})")):
         mine = [r for r in rows if r["measure"] == measure and r["error"] > 0]
+        if not mine:    # a measure not run (--packing with no sizes)
+            ax.axis("off")
+            continue
         sph = [r for r in mine if r["method"].startswith("SPH")]
         ax.plot([r["cost"] for r in sph], [100 * r["error"] for r in sph], "o-", label="SPH")
         for r in sph:

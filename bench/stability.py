@@ -104,7 +104,11 @@ def main(argv=None):
     parser.add_argument("--particles", type=int, default=19)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--dem", help="run directory of examples/jamming-dem (its jamming-dem.dat)")
+    parser.add_argument("--quick", action="store_true", help="four cells of the first panel (the ctest smoke run)")
     args = parser.parse_args(argv)
+    global FRACTIONS, SPEEDS, PANELS
+    if args.quick:
+        FRACTIONS, SPEEDS, PANELS = [0.5, 1.5], [1, 100], PANELS[:1]
     os.makedirs(args.out_dir, exist_ok=True)
     lmp = os.path.abspath(args.lmp)
     cells = [(p, f, s) for p in range(len(PANELS)) for f in FRACTIONS for s in SPEEDS]
@@ -125,8 +129,8 @@ def main(argv=None):
     from matplotlib.colors import ListedColormap
 
     colours = ListedColormap(["#2ca02c", "#ff7f0e", "#9467bd", "#d62728", "#7f7f7f"])
-    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5), sharex=True, sharey=True)
-    for p, ax in enumerate(axes.flat):
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5), sharex=True, sharey=True, squeeze=False)
+    for p, ax in zip(range(len(PANELS)), axes.flat):
         grid = np.zeros((len(FRACTIONS), len(SPEEDS)))
         for (q, f, s), (outcome, _) in zip(cells, results):
             if q == p:

@@ -45,3 +45,7 @@ add_test(NAME jamming_decks_smoke
 # same seed, same output; 1 and 2 ranks, the same curves (SPH and the DEM twin)
 add_test(NAME jamming_reproducible
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/reproduce_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_jamming)
+
+# a seconds-long subset of the benchmark suite (bench/ itself is not part of the tests)
+add_test(NAME bench_smoke
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_bench.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_bench)
