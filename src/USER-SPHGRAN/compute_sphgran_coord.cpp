@@ -12,6 +12,7 @@
 #include "input.h"
 #include "modify.h"
 #include "sphgran_coordination.h"
+#include "sphgran_gather.h"
 #include "update.h"
 #include "variable.h"
 
@@ -149,20 +150,9 @@ void ComputeSPHGranCoord::gather_pair_rows(std::vector<std::pair<tagint, tagint>
     mine.push_back(std::min(a, b));
     mine.push_back(std::max(a, b));
   }
-  const int nmine = (int) mine.size();
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int total = 0;
-  if (comm->me == 0)
-    for (int p = 0; p < comm->nprocs; p++) {
-      offsets[p] = total;
-      total += counts[p];
-    }
-  std::vector<double> all(std::max(total, 1));
-  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-              0, world);
+  const auto all = SPHGRAN::gather_on_root(mine, MPI_DOUBLE, world);
   if (comm->me != 0) return;
-  for (int r = 0; r < total; r += 2) touching.emplace_back((tagint) all[r], (tagint) all[r + 1]);
+  for (size_t r = 0; r + 1 < all.size(); r += 2) touching.emplace_back((tagint) all[r], (tagint) all[r + 1]);
   // with newton off a pair across ranks is listed by both
   std::sort(touching.begin(), touching.end());
   touching.erase(std::unique(touching.begin(), touching.end()), touching.end());

@@ -17,6 +17,7 @@
 #include "neighbor.h"
 #include "pair_sphgran_elastic.h"
 #include "sphgran_contact.h"
+#include "sphgran_gather.h"
 #include "update.h"
 
 #include <algorithm>
@@ -283,18 +284,8 @@ std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
     mine.insert(mine.end(), {(double) (swap ? c.disk_j : c.disk_i), (double) (swap ? c.disk_i : c.disk_j),
                              swap ? -c.fx : c.fx, swap ? -c.fy : c.fy, c.x, c.y});
   }
-  const int nmine = (int) mine.size();
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int total = 0;
-  if (comm->me == 0)
-    for (int p = 0; p < comm->nprocs; p++) {
-      offsets[p] = total;
-      total += counts[p];
-    }
-  std::vector<double> all(comm->me == 0 ? std::max(total, 1) : 1);
-  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-              MPI_DOUBLE, 0, world);
+  const auto all = SPHGRAN::gather_on_root(mine, MPI_DOUBLE, world);
+  const int total = (int) all.size();
 
   std::vector<DiskContact> result;
   if (comm->me != 0) return result;

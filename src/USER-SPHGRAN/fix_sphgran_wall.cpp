@@ -14,6 +14,7 @@
 #include "modify.h"
 #include "pair_sphgran_elastic.h"
 #include "sphgran_contact.h"
+#include "sphgran_gather.h"
 #include "update.h"
 #include "variable.h"
 
@@ -308,21 +309,10 @@ std::vector<std::pair<tagint, int>> FixSPHGranWall::touching_disks()
     mine.push_back(atom->molecule[p.atom]);
     mine.push_back(p.face);
   }
-  const int nmine = (int) mine.size();
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
-  int total = 0;
-  if (comm->me == 0)
-    for (int p = 0; p < comm->nprocs; p++) {
-      offsets[p] = total;
-      total += counts[p];
-    }
-  std::vector<tagint> all(std::max(total, 1));
-  MPI_Gatherv(mine.data(), nmine, MPI_LMP_TAGINT, all.data(), counts.data(), offsets.data(),
-              MPI_LMP_TAGINT, 0, world);
+  const auto all = SPHGRAN::gather_on_root(mine, MPI_LMP_TAGINT, world);
   std::vector<std::pair<tagint, int>> touching;
   if (comm->me != 0) return touching;
-  for (int r = 0; r < total; r += 2) touching.emplace_back(all[r], (int) all[r + 1]);
+  for (size_t r = 0; r + 1 < all.size(); r += 2) touching.emplace_back(all[r], (int) all[r + 1]);
   std::sort(touching.begin(), touching.end());
   touching.erase(std::unique(touching.begin(), touching.end()), touching.end());
   return touching;
