@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Speed against accuracy: for SPH disks of 19 to 127 particles (and the DEM
+"""Speed against accuracy: for SPH disks of 7 to 127 particles (and the DEM
 twin where the measure applies), cost in core-seconds per simulated
 millisecond per disk against the error on
   - the Brazilian test's centre stresses (examples/brazilian, closed form),
@@ -12,7 +12,7 @@ The DEM twin has no stress inside a disk (no Brazilian point); on the
 force-approach curve it is the hooke line calibrated on the 19-particle
 disks, and its cost is the granular step of bench/scaling.csv.
 
-Usage: accuracy.py LMP OUT_DIR [--sizes 19 37 61 91 127] [--scaling bench/scaling.csv]
+Usage: accuracy.py LMP OUT_DIR [--sizes 7 19 37 61 91 127] [--scaling bench/scaling.csv]
                    [--packing 7 19 37 --dem-calibration out/jamming-dem]
 Writes accuracy.csv, accuracy.md and accuracy.png into OUT_DIR.
 """
@@ -126,7 +126,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("lmp")
     parser.add_argument("out_dir")
-    parser.add_argument("--sizes", type=int, nargs="+", default=[19, 37, 61, 91, 127])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[7, 19, 37, 61, 91, 127])
     parser.add_argument("--scaling", default=os.path.join(HERE, "scaling.csv"))
     parser.add_argument("--packing", type=int, nargs="*", default=[7, 19, 37])
     parser.add_argument("--approach-max", type=float, default=50e-6,
