@@ -54,7 +54,7 @@ else
   "$build/lmp" -in in.prepare -var N "$n" -var sizes "$sizes" -log log.prepare | grep "^prepare:"
   echo "main job: running the cyclic compression on $ranks ranks (progress and time left in $out/jamming/log.lammps)"
   # shellcheck disable=SC2086
-  "${lmp[@]}" -in in.jamming $jamming_args -log log.lammps | grep -E "^jamming:|Loop time"
+  "${lmp[@]}" -in in.jamming $jamming_args -log log.lammps | grep -E "^jamming:|Loop time|^onset"
   echo "$stamp" > stamp
 fi
 
@@ -71,7 +71,7 @@ else
   "$build/lmp" -in in.restitution -var P "$p" -var speed "$(value_of speed 0.75)" -log log.restitution | grep "^restitution:"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
-  "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time"
+  "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time|^onset"
   echo "$stamp" > stamp
 fi
 cd "$out"
