@@ -35,10 +35,14 @@ import brazilian  # noqa: E402
 import calibrate_dem  # noqa: E402
 
 
-def stage(deck, work):
+def stage(deck, work, jamming=None):
+    """A copy of an example deck in work that finds the shared files (and the
+    jamming run folder, for the DEM twin) from there."""
     text = open(deck).read()
     text = text.replace("../disks/", os.path.join(TOP, "examples/disks/"))
     text = text.replace("../../potentials/", os.path.join(TOP, "potentials/"))
+    if jamming:
+        text = text.replace("../jamming/", jamming + "/")
     path = os.path.join(work, os.path.basename(deck))
     open(path, "w").write(text)
     return path
@@ -91,9 +95,7 @@ def packing_rows(lmp, sizes, calibration):
             dt = float(re.findall(r"^timestep\s+([0-9.eE+-]+)", log, re.M)[-1])
             curves[f"SPH {n}"] = packing_curve(os.path.join(jam, "jamming.dat"))
             rows.append((f"SPH {n}", float(loop[0]) * int(loop[1]) / (int(loop[2]) * dt * 1e3) / 100))
-        text = open(os.path.join(TOP, "examples/jamming-dem/in.jamming-dem")).read()
-        text = text.replace("../disks/", os.path.join(TOP, "examples/disks/")).replace("../jamming/", jam + "/")
-        open(os.path.join(dem, "in.jamming-dem"), "w").write(text)
+        stage(os.path.join(TOP, "examples/jamming-dem/in.jamming-dem"), dem, jamming=jam)
         for name in ("dem-stiffness.19.include", "restitution.19.include"):
             shutil.copy(os.path.join(calibration, name), dem)
         subprocess.run(two + ["-in", "in.jamming-dem", "-log", "log.lammps", "-screen", "none"] + scene, cwd=dem,

@@ -17,11 +17,9 @@ bash "$top/tools/setup.sh" lmp
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 lmp=(mpirun -np "$ranks" --oversubscribe "$build/lmp")
 
-# a copy of an example deck that finds the shared files from anywhere
-stage() {
-  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$out/jamming/|" \
-    "$1" > "$(basename "$1")"
-}
+runs=$out
+# shellcheck source=tools/jamming_stage.sh
+source "$top/tools/jamming_stage.sh"
 # a run is repeated only when its decks, the binary or the arguments changed
 fingerprint() {
   echo "$(cat "$@" "$build/lmp" | sha256sum | cut -c1-16)-$(echo "$ranks $jamming_args" | sha256sum | cut -c1-8)"
@@ -37,7 +35,7 @@ value_of() {    # value_of NAME DEFAULT: a -var NAME value of the jamming argume
 
 mkdir -p "$out/elastic-disk" "$out/jamming" "$out/jamming-dem"
 cd "$out/elastic-disk"
-stage "$top/examples/elastic-disk/in.elastic-disk"
+stage_decks elastic-disk in.elastic-disk
 "${lmp[@]}" -in in.elastic-disk -log log.lammps > /dev/null
 /usr/bin/python3 "$top/tools/plot_elastic_disk.py" energy.dat "$out/elastic-disk-energy.png"
 
@@ -45,7 +43,7 @@ n=$(value_of N 200)
 p=$(value_of P 19)
 sizes=$(value_of sizes mono)
 cd "$out/jamming"
-for f in in.prepare in.jamming scene.include protocol.include; do stage "$top/examples/jamming/$f"; done
+stage_decks jamming in.prepare in.jamming scene.include protocol.include
 stamp=$(fingerprint in.prepare in.jamming scene.include protocol.include)
 if unchanged "$stamp"; then
   echo "main job: jamming run unchanged since $(date -r stamp), plotting only"
@@ -59,16 +57,13 @@ else
 fi
 
 cd "$out/jamming-dem"
-for f in in.calibrate in.restitution in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
+stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
 stamp=$(fingerprint in.calibrate in.restitution in.jamming-dem "$top/tools/calibrate_dem.py" ../jamming/stamp)
 if unchanged "$stamp"; then
   echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
 else
   rm -f stamp dem-contacts.*.dump dem-disks.*.dump jamming-dem.dat
-  for d in 1 2; do "$build/lmp" -in in.calibrate -var P "$p" -var disks $d -log "log.calibrate.$d" > /dev/null; done
-  /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" \
-    --figure "$out/dem-calibration.png"
-  "$build/lmp" -in in.restitution -var P "$p" -var speed "$(value_of speed 0.75)" -log log.restitution | grep "^restitution:"
+  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" --figure "$out/dem-calibration.png"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time|^onset"

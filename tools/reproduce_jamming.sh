@@ -14,14 +14,13 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 two=(mpirun -np 2 --oversubscribe "$lmp")
 compare=(/usr/bin/python3 "$top/tools/compare_series.py")
 rm -rf "$work" && mkdir -p "$work/jamming" "$work/jamming-dem"
-stage() {
-  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$work/jamming/|" \
-    "$1" > "$(basename "$1")"
-}
+runs=$work
+# shellcheck source=tools/jamming_stage.sh
+source "$top/tools/jamming_stage.sh"
 scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1)
 
 cd "$work/jamming"
-for f in in.prepare in.jamming scene.include protocol.include; do stage "$top/examples/jamming/$f"; done
+stage_decks jamming in.prepare in.jamming scene.include protocol.include
 "$lmp" -in in.prepare -var N 100 -var seed 4711 -log none -screen none && mv disks.100.mono.include first.include
 "$lmp" -in in.prepare -var N 100 -var seed 4711 -log none -screen none
 cmp first.include disks.100.mono.include
@@ -34,10 +33,8 @@ done
 "${compare[@]}" sph.1.a.dat sph.2.dat --tolerance 0.01
 
 cd "$work/jamming-dem"
-for f in in.calibrate in.restitution in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
-for d in 1 2; do "$lmp" -in in.calibrate -var P 7 -var disks $d -log none -screen none; done
-"$lmp" -in in.restitution -var P 7 -var speed 5 -log none -screen none
-/usr/bin/python3 "$top/tools/calibrate_dem.py" calibrate.7.1.dat calibrate.7.2.dat dem-stiffness.7.include > /dev/null
+stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
+calibrate_twin "$lmp" 7 5 > /dev/null
 for run in a b; do
   "$lmp" -in in.jamming-dem "${scene[@]}" -log none -screen none && mv jamming-dem.dat "dem.1.$run.dat"
 done

@@ -8,12 +8,11 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 lmp=$1
 work=$2
 rm -rf "$work" && mkdir -p "$work/jamming" "$work/jamming-dem"
-stage() {
-  sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$work/jamming/|" \
-    "$1" > "$(basename "$1")"
-}
+runs=$work
+# shellcheck source=tools/jamming_stage.sh
+source "$top/tools/jamming_stage.sh"
 cd "$work/jamming"
-for f in in.prepare in.jamming scene.include protocol.include; do stage "$top/examples/jamming/$f"; done
+stage_decks jamming in.prepare in.jamming scene.include protocol.include
 "$lmp" -in in.prepare -var N 100 -log none -screen none
 fast=(-var N 100 -var P 7 -var cycles 1 -var speed 20 -var hold_transits 1)
 "$lmp" -in in.jamming "${fast[@]}" -log log.lammps -screen none
@@ -21,10 +20,8 @@ rows=$(grep -cv '^#' jamming.dat)
 [ "$rows" -gt 10 ] || { echo "smoke_jamming: only $rows rows in jamming.dat" >&2; exit 1; }
 
 cd "$work/jamming-dem"
-for f in in.calibrate in.restitution in.jamming-dem; do stage "$top/examples/jamming-dem/$f"; done
-for d in 1 2; do "$lmp" -in in.calibrate -var P 7 -var disks $d -log none -screen none; done
-"$lmp" -in in.restitution -var P 7 -var speed 5 -log none -screen none
-/usr/bin/python3 "$top/tools/calibrate_dem.py" calibrate.7.1.dat calibrate.7.2.dat dem-stiffness.7.include
+stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
+calibrate_twin "$lmp" 7 5
 "$lmp" -in in.jamming-dem "${fast[@]}" -log log.lammps -screen none
 dem_rows=$(grep -cv '^#' jamming-dem.dat)
 [ "$dem_rows" -gt 10 ] || { echo "smoke_jamming: only $dem_rows rows in jamming-dem.dat" >&2; exit 1; }

@@ -1,0 +1,27 @@
+# Sourced by tools/main.sh, smoke_jamming.sh and reproduce_jamming.sh: copies
+# of the jamming decks that run from any folder, and the DEM twin's
+# calibration. Needs $top (the repository) and $runs (the folder holding the
+# jamming/ and jamming-dem/ run folders).
+
+# stage_decks EXAMPLE FILE...: copy examples/EXAMPLE/FILE here with the
+# shared files found from anywhere
+stage_decks() {
+  local example=$1
+  shift
+  for f in "$@"; do
+    sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$runs/jamming/|" \
+      "$top/examples/$example/$f" > "$f"
+  done
+}
+
+# calibrate_twin LMP P SPEED [calibrate_dem.py options]: in the jamming-dem run
+# folder, the stiffnesses (columns of one and two SPH disks) and the
+# restitution (a bounce at SPEED) of the DEM twin for disks of P particles
+calibrate_twin() {
+  local lmp=$1 p=$2 speed=$3
+  shift 3
+  for d in 1 2; do "$lmp" -in in.calibrate -var P "$p" -var disks $d -log "log.calibrate.$d" -screen none; done
+  /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" "$@"
+  "$lmp" -in in.restitution -var P "$p" -var speed "$speed" -log log.restitution -screen none
+  grep "^restitution:" log.restitution
+}
