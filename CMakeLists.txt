@@ -48,6 +48,9 @@ add_subdirectory("${LAMMPS_SOURCE}/cmake" lammps)
 file(GLOB SPHGRAN_SOURCES CONFIGURE_DEPENDS "${SPHGRAN_DIR}/*.cpp")
 file(GLOB SPHGRAN_HEADERS CONFIGURE_DEPENDS "${SPHGRAN_DIR}/*.h")
 target_sources(lammps PRIVATE ${SPHGRAN_SOURCES})
+# sqrt need not set errno (its arguments are squared distances), so that the
+# pair loops' square roots vectorise; results are unchanged
+set_source_files_properties(${SPHGRAN_SOURCES} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_include_directories(lammps PRIVATE "${SPHGRAN_DIR}")
 target_link_libraries(lammps PRIVATE Eigen3::Eigen)
 

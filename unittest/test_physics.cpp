@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 #include <cmath>
 
 using namespace SPHGRAN;
@@ -103,6 +104,36 @@ TEST(Kernel, DerivativeMatchesFiniteDifference)
   }
 }
 
+TEST(Kernel, PairLoopMatchesSingleEvaluation)
+{
+  // the vectorised loop with a different kernel per pair, over an odd count
+  // (a vector remainder), against evaluate() and the support's edges
+  const CubicSpline2D narrow(1.0), wide(1.5);
+  const int n = 15;
+  std::vector<double> r_squared(n), inv_h(n), alpha_d(n), w(n), dw_over_r(n);
+  for (int p = 0; p < n; p++) {
+    const CubicSpline2D &kernel = p % 2 ? wide : narrow;
+    const double r = 0.05 + 0.2 * p;    // 0.05 .. 2.85: inside and beyond both supports
+    r_squared[p] = r * r;
+    inv_h[p] = kernel.inv_h;
+    alpha_d[p] = kernel.alpha_d;
+  }
+  evaluate_pairs(n, r_squared.data(), inv_h.data(), alpha_d.data(), w.data(), dw_over_r.data());
+  for (int p = 0; p < n; p++) {
+    const CubicSpline2D &kernel = p % 2 ? wide : narrow;
+    double w1, dw1;
+    kernel.evaluate(std::sqrt(r_squared[p]), w1, dw1);
+    EXPECT_EQ(w[p], w1) << "pair " << p;
+    EXPECT_EQ(dw_over_r[p], dw1) << "pair " << p;
+    if (std::sqrt(r_squared[p]) >= kernel.support()) {
+      EXPECT_EQ(w[p], 0.0);
+      EXPECT_EQ(dw_over_r[p], 0.0);
+    }
+  }
+  EXPECT_EQ(positive_part(-2.5), 0.0);
+  EXPECT_EQ(positive_part(2.5), 2.5);
+}
+
 TEST(EquationOfState, ReferenceStateAndCoefficients)
 {
   const Material m = lead();
@@ -142,6 +173,11 @@ TEST(EquationOfState, HandComputedCompressionAndTension)
                        eos.pressure(rho - d, e - p / (rho * rho) * d)) /
         (2 * d);
     EXPECT_NEAR(eos.sound_speed_squared(rho, e), fd, 1e-6 * fd);
+    // the pair style's call gives both at once, the same values
+    double p_state, c2_state;
+    eos.state(rho, e, p_state, c2_state);
+    EXPECT_EQ(p_state, p);
+    EXPECT_EQ(c2_state, eos.sound_speed_squared(rho, e));
   }
 }
 
@@ -180,8 +216,20 @@ TEST(ArtificialViscosity, OnlyOnApproach)
   const double h = 1e-3, r2 = 1e-6, vx = -1e-3;    // approaching at 1 m/s over 1 mm
   const double mu = h * vx / (r2 + 0.01 * h * h);
   const double expected = (-1.0 * 1190.0 * mu + 1.0 * mu * mu) / 11340.0;
-  EXPECT_DOUBLE_EQ(artificial_viscosity(vx, r2, h, 1190.0, 11340.0, 1.0, 1.0), expected);
+  EXPECT_NEAR(artificial_viscosity(vx, r2, h, 1190.0, 11340.0, 1.0, 1.0), expected, 1e-14 * expected);
   EXPECT_GT(expected, 0.0);
+
+  // the loop over staged pairs gives the same, receding pairs included
+  const std::vector<double> v_dot_x = {vx, -vx, 0.0, 2 * vx, 0.5 * vx};
+  const int n = (int) v_dot_x.size();
+  const std::vector<double> rsq(n, r2), hs(n, h), sound(n, 1190.0), density(n, 11340.0);
+  std::vector<double> viscosity(n);
+  artificial_viscosity_pairs(n, v_dot_x.data(), rsq.data(), hs.data(), sound.data(), density.data(),
+                             1.0, 1.0, viscosity.data());
+  for (int p = 0; p < n; p++)
+    EXPECT_EQ(viscosity[p], artificial_viscosity(v_dot_x[p], r2, h, 1190.0, 11340.0, 1.0, 1.0));
+  EXPECT_EQ(viscosity[1], 0.0);
+  EXPECT_EQ(viscosity[2], 0.0);
 }
 
 TEST(ArtificialStress, TensionOnlyInThePrincipalFrame)
@@ -218,6 +266,8 @@ TEST(SignalSpeed, PlaneStrainPWave)
   const double c = signal_speed(1190.0 * 1190.0, 5.6e9, 11340.0);
   EXPECT_NEAR(c, std::sqrt(1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * 11340.0)), 1e-9);
   EXPECT_NEAR(c, 1440.6, 0.5);
+  EXPECT_EQ(signal_speed_squared(1190.0 * 1190.0, 5.6e9, 11340.0),
+            1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * 11340.0));
 }
 
 // ---- contact law (Eq. 36, 40-43) and the cyclic protocol ----

@@ -428,10 +428,23 @@ void PairSPHGranElastic::compute_gradients()
   int **firstneigh = list->firstneigh;
   // room for every listed pair, so that the loop writes through a local pointer
   bigint listed = 0;
-  for (int ii = 0; ii < inum; ii++) listed += numneigh[ilist[ii]];
-  if ((bigint) kernel_pairs.size() < listed) kernel_pairs.resize(listed + listed / 8);
+  int most_neighbours = 0;
+  for (int ii = 0; ii < inum; ii++) {
+    listed += numneigh[ilist[ii]];
+    most_neighbours = std::max(most_neighbours, numneigh[ilist[ii]]);
+  }
+  if ((bigint) pair_j.size() < listed) {
+    pair_j.resize(listed + listed / 8);
+    pair_w.resize(pair_j.size());
+    pair_dw_over_r.resize(pair_j.size());
+  }
   first_pair.resize(inum + 1);
-  KernelPair *pairs_out = kernel_pairs.data();
+  stage.resize(most_neighbours);
+  int *j_out = pair_j.data();
+  double *w_out = pair_w.data(), *dw_out = pair_dw_over_r.data();
+  double *stage_rsq = stage.r_squared.data(), *stage_inv_h = stage.inv_h.data();
+  double *stage_alpha = stage.alpha_d.data(), *stage_rho = stage.rho.data();
+  double *stage_xsph = stage.xsph_weight.data();
   int npairs = 0;
 
   for (int ii = 0; ii < inum; ii++) {
@@ -444,9 +457,9 @@ void PairSPHGranElastic::compute_gradients()
     const tagint moli = pi.molecule;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    // i's sums stay in registers: the j updates below could alias them in memory
-    double si[NGRADIENT] = {0.0};
 
+    // the pairs of the same disk within the support
+    int n = 0;
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const Particle &pj = particles[j];
@@ -455,20 +468,35 @@ void PairSPHGranElastic::compute_gradients()
       const double dx = xi - pj.x, dy = yi - pj.y;
       const double rsq = dx * dx + dy * dy;
       if (rsq >= cutsq[itype][jtype]) continue;
-
       const int pair_index = itype * ntp1 + jtype;
-      double w, dw_over_r;
-      kernels[pair_index].evaluate(sqrt(rsq), w, dw_over_r);
-      pairs_out[npairs++] = {j, pair_index, w, dw_over_r};
+      j_out[npairs + n] = j;
+      stage_rsq[n] = rsq;
+      stage_inv_h[n] = kernels[pair_index].inv_h;
+      stage_alpha[n] = kernels[pair_index].alpha_d;
+      stage_rho[n] = pj.rho;
+      n++;
+    }
+    double *w_i = w_out + npairs, *dw_i = dw_out + npairs;
+    const int *j_i = j_out + npairs;
+    evaluate_pairs(n, stage_rsq, stage_inv_h, stage_alpha, w_i, dw_i);
+    // XSPH weight with the mean density of the pair (Eq. 26)
+    for (int p = 0; p < n; p++) stage_xsph[p] = 2.0 * xsph_scale * w_i[p] / (rhoi + stage_rho[p]);
+
+    // i's sums stay in registers: the j updates below could alias them in memory
+    double si[NGRADIENT] = {0.0};
+    for (int p = 0; p < n; p++) {
+      const int j = j_i[p];
+      const Particle &pj = particles[j];
+      const double dw_over_r = dw_i[p], xsph_w = stage_xsph[p];
+      const double dx = xi - pj.x, dy = yi - pj.y;
       const double gx = dw_over_r * dx, gy = dw_over_r * dy;    // grad_i W_ij
       const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
-      const double mj = pj.mass, rhoj = pj.rho, vol_j = pj.volume;
+      const double mj = pj.mass, vol_j = pj.volume;
       const double v_dot_grad = dvx * gx + dvy * gy;
 
       // (v_j - v_i) (x) grad_i W and (x_j - x_i) (x) grad_i W, the same for both sides
       const double gxx = -dvx * gx, gxy = -dvx * gy, gyx = -dvy * gx, gyy = -dvy * gy;
       const double cxx = -dx * gx, cxy = -dx * gy, cyy = -dy * gy;
-      const double xsph_w = xsph_flag ? xsph_scale * w / (0.5 * (rhoi + rhoj)) : 0.0;
 
       si[DRHO] += mj * v_dot_grad;
       si[GRAD_XX] += vol_j * gxx;
@@ -495,11 +523,20 @@ void PairSPHGranElastic::compute_gradients()
         sj[XSPH_Y] += mi * xsph_w * dvy;
       }
     }
+    npairs += n;
     double *sums_i = gradient_sums + NGRADIENT * i;
     for (int c = 0; c < NGRADIENT; c++) sums_i[c] += si[c];
   }
   first_pair[inum] = npairs;
   if (colour_flag) compute_colour();
+}
+
+void PairSPHGranElastic::PairStage::resize(int n)
+{
+  if ((int) r_squared.size() >= n) return;
+  for (auto *column : {&r_squared, &inv_h, &alpha_d, &rho, &xsph_weight, &v_dot_x,
+                        &h, &mean_sound_speed, &mean_density, &viscosity})
+    column->resize(n);
 }
 
 /* ----------------------------------------------------------------------
@@ -519,16 +556,16 @@ void PairSPHGranElastic::compute_colour()
     const Particle &pi = particles[i];
     double value = 0.0, gradient_x = 0.0, gradient_y = 0.0;
     for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
-      const KernelPair &pair = kernel_pairs[p];
-      const int j = pair.j;
+      const int j = pair_j[p];
       const Particle &pj = particles[j];
-      const double gx = pair.dw_over_r * (pi.x - pj.x), gy = pair.dw_over_r * (pi.y - pj.y);
-      value += pj.volume * pair.w;
+      const double w = pair_w[p], dw_over_r = pair_dw_over_r[p];
+      const double gx = dw_over_r * (pi.x - pj.x), gy = dw_over_r * (pi.y - pj.y);
+      value += pj.volume * w;
       gradient_x += pj.volume * gx;
       gradient_y += pj.volume * gy;
       if (newton_pair || j < nlocal) {
         double *sj = gradient_sums + NGRADIENT * j;
-        sj[COLOUR] += pi.volume * pair.w;
+        sj[COLOUR] += pi.volume * w;
         sj[COLOUR_X] -= pi.volume * gx;
         sj[COLOUR_Y] -= pi.volume * gy;
       }
@@ -555,7 +592,7 @@ void PairSPHGranElastic::update_particles()
   double *drho = atom->drho;
   double **stress = atom->smd_stress;
   double **stress_rate = atom->smd_data_9;
-  double fastest = 0.0;
+  double fastest_squared = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
     double *si = gradient_sums + NGRADIENT * i;
@@ -601,8 +638,8 @@ void PairSPHGranElastic::update_particles()
     xsph_correction[i][1] = si[XSPH_Y];
 
     const MieGrueneisen &state = eos[type[i]];
-    const double pressure = state.pressure(rho[i], esph[i]);
-    const double sound2 = state.sound_speed_squared(rho[i], esph[i]);
+    double pressure, sound2;
+    state.state(rho[i], esph[i], pressure, sound2);
     const Tensor2 sigma = total_stress(pressure, deviatoric(0, 0), deviatoric(1, 1), deviatoric(0, 1));
     const double inv_rho2 = 1.0 / (rho[i] * rho[i]);
     ti[SR_XX] = sigma(0, 0) * inv_rho2;
@@ -618,9 +655,9 @@ void PairSPHGranElastic::update_particles()
     }
     ti[SOUND] = sqrt(sound2);
     ti[DENSITY] = rho[i];
-    fastest = std::max(fastest, signal_speed(sound2, mat.G, rho[i]));
+    fastest_squared = std::max(fastest_squared, signal_speed_squared(sound2, mat.G, rho[i]));
   }
-  max_signal_speed = fastest;
+  max_signal_speed = sqrt(fastest_squared);
 }
 
 /* ----------------------------------------------------------------------
@@ -648,21 +685,44 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
     particles[i].vy = vest[i][1];
   }
 
+  // pass 1 staged the largest neighbour count
+  double *stage_v_dot_x = stage.v_dot_x.data(), *stage_rsq = stage.r_squared.data();
+  double *stage_h = stage.h.data(), *stage_sound = stage.mean_sound_speed.data();
+  double *stage_density = stage.mean_density.data(), *stage_viscosity = stage.viscosity.data();
+
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double *ti = stress_terms + NSTRESS * i;
     const Particle &pi = particles[i];
     const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy, mi = pi.mass;
     double fxi = 0.0, fyi = 0.0, dei = 0.0;
+    const int itype = pi.type;
+    const int *j_i = pair_j.data() + first_pair[ii];
+    const double *w_i = pair_w.data() + first_pair[ii];
+    const double *dw_i = pair_dw_over_r.data() + first_pair[ii];
+    const int n = first_pair[ii + 1] - first_pair[ii];
 
-    for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
-      const KernelPair &pair = kernel_pairs[p];
-      const int j = pair.j;
-      const int pair_index = pair.pair_index;
+    if (viscosity_flag) {
+      for (int p = 0; p < n; p++) {
+        const Particle &pj = particles[j_i[p]];
+        const double *tj = stress_terms + NSTRESS * j_i[p];
+        const double dx = xi - pj.x, dy = yi - pj.y;
+        stage_v_dot_x[p] = (vxi - pj.vx) * dx + (vyi - pj.vy) * dy;
+        stage_rsq[p] = dx * dx + dy * dy;
+        stage_h[p] = kernels[itype * ntypes_plus_one + pj.type].h;
+        stage_sound[p] = 0.5 * (ti[SOUND] + tj[SOUND]);
+        stage_density[p] = 0.5 * (ti[DENSITY] + tj[DENSITY]);
+      }
+      artificial_viscosity_pairs(n, stage_v_dot_x, stage_rsq, stage_h, stage_sound, stage_density,
+                                 viscosity_alpha, viscosity_beta, stage_viscosity);
+    }
+
+    for (int p = 0; p < n; p++) {
+      const int j = j_i[p];
       const Particle &pj = particles[j];
-      const double dx = xi - pj.x, dy = yi - pj.y, w = pair.w;
-      const double rsq = dx * dx + dy * dy;
-      const double gx = pair.dw_over_r * dx, gy = pair.dw_over_r * dy;
+      const int pair_index = itype * ntypes_plus_one + pj.type;
+      const double dx = xi - pj.x, dy = yi - pj.y, w = w_i[p];
+      const double gx = dw_i[p] * dx, gy = dw_i[p] * dy;
       const double *tj = stress_terms + NSTRESS * j;
       const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
       const double mj = pj.mass;
@@ -672,12 +732,8 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
       double ayy = ti[SR_YY] + tj[SR_YY];
       const double axy = ti[SR_XY] + tj[SR_XY];
       if (viscosity_flag) {
-        const double pi_ij = artificial_viscosity(dvx * dx + dvy * dy, rsq, kernels[pair_index].h,
-                                                  0.5 * (ti[SOUND] + tj[SOUND]),
-                                                  0.5 * (ti[DENSITY] + tj[DENSITY]), viscosity_alpha,
-                                                  viscosity_beta);
-        axx -= pi_ij;
-        ayy -= pi_ij;
+        axx -= stage_viscosity[p];
+        ayy -= stage_viscosity[p];
       }
 
       // energy, Eq. 15: -1/2 m_j (A : (v_ij (x) grad_i W))
@@ -837,5 +893,6 @@ void *PairSPHGranElastic::extract(const char *name, int &dim)
 double PairSPHGranElastic::memory_usage()
 {
   return (double) nmax * ((NGRADIENT + NSTRESS + 2) * sizeof(double) + sizeof(Particle) + sizeof(Colour)) +
-      (double) kernel_pairs.capacity() * sizeof(KernelPair) + (double) first_pair.capacity() * sizeof(int);
+      (double) pair_j.capacity() * (sizeof(int) + 2 * sizeof(double)) +
+      (double) first_pair.capacity() * sizeof(int);
 }

@@ -103,12 +103,17 @@ class PairSPHGranElastic : public Pair {
   Particle *particles;
   // the pairs of the same disk within the kernel support, found in pass 1
   // and walked again in pass 2, so that pass 2 evaluates no kernels
-  struct KernelPair {
-    int j, pair_index;
-    double w, dw_over_r;
-  };
-  std::vector<KernelPair> kernel_pairs;
+  std::vector<int> pair_j;
+  std::vector<double> pair_w, pair_dw_over_r;
   std::vector<int> first_pair;    // per ilist entry, and one past the end
+  // one particle's pairs, staged column by column so that the kernel and the
+  // XSPH weights (pass 1) and the artificial viscosity (pass 2) are computed
+  // by vectorised loops
+  struct PairStage {
+    std::vector<double> r_squared, inv_h, alpha_d, rho, xsph_weight;
+    std::vector<double> v_dot_x, h, mean_sound_speed, mean_density, viscosity;
+    void resize(int n);
+  } stage;
 
   int comm_stage;
   double state_dt;

@@ -32,12 +32,28 @@ inline Tensor2 jaumann_stress_rate(const Tensor2 &deviatoric_stress, const Tenso
 
 // Monaghan's artificial viscosity Pi_ij, Eq. 12-13, acting only on approach.
 // v_dot_x = (v_i - v_j).(x_i - x_j); the 0.01 h^2 keeps mu finite as r -> 0.
+// Receding pairs (v_dot_x >= 0) get mu = 0 without a branch, so that the
+// loop below vectorises.
 inline double artificial_viscosity(double v_dot_x, double r_squared, double h, double mean_sound_speed,
                                    double mean_density, double alpha, double beta)
 {
-  if (v_dot_x >= 0.0) return 0.0;
-  const double mu = h * v_dot_x / (r_squared + 0.01 * h * h);
-  return (-alpha * mean_sound_speed * mu + beta * mu * mu) / mean_density;
+  const double approach = 0.5 * (v_dot_x - std::fabs(v_dot_x));    // min(v_dot_x, 0)
+  // mu = h approach / d; Pi = mu (-alpha c + beta mu) / rho, with one division
+  const double d = r_squared + 0.01 * h * h;
+  const double h_approach = h * approach;
+  return h_approach * (-alpha * mean_sound_speed * d + beta * h_approach) / (d * d * mean_density);
+}
+
+// Pi_ij for n pairs at once (the pair loop stages them column by column)
+inline void artificial_viscosity_pairs(int n, const double *__restrict v_dot_x,
+                                       const double *__restrict r_squared, const double *__restrict h,
+                                       const double *__restrict mean_sound_speed,
+                                       const double *__restrict mean_density, double alpha,
+                                       double beta, double *__restrict viscosity)
+{
+  for (int p = 0; p < n; p++)
+    viscosity[p] = artificial_viscosity(v_dot_x[p], r_squared[p], h[p], mean_sound_speed[p],
+                                        mean_density[p], alpha, beta);
 }
 
 // Gray-Monaghan artificial stress R_i, Eq. 18-25: in the principal frame of
@@ -49,8 +65,9 @@ inline Tensor2 artificial_stress(const Tensor2 &stress, double density, double e
   // cos 2theta and sin 2theta of Eq. 21 from the Mohr circle, without trigonometry
   const double half_difference = 0.5 * (stress(0, 0) - stress(1, 1));
   const double radius = std::sqrt(half_difference * half_difference + stress(0, 1) * stress(0, 1));
-  const double cos2 = radius > 0.0 ? half_difference / radius : 1.0;
-  const double sin2 = radius > 0.0 ? stress(0, 1) / radius : 0.0;
+  const double inv_radius = radius > 0.0 ? 1.0 / radius : 0.0;
+  const double cos2 = radius > 0.0 ? half_difference * inv_radius : 1.0;
+  const double sin2 = stress(0, 1) * inv_radius;
   const double cc = 0.5 * (1.0 + cos2), ss = 0.5 * (1.0 - cos2), sc = 0.5 * sin2;
   const double principal_xx = cc * stress(0, 0) + 2.0 * sc * stress(0, 1) + ss * stress(1, 1);
   const double principal_yy = ss * stress(0, 0) - 2.0 * sc * stress(0, 1) + cc * stress(1, 1);
@@ -74,9 +91,15 @@ inline Tensor2 total_stress(double pressure, double s_xx, double s_yy, double s_
 
 // The fastest signal the scheme carries: the plane-strain P wave of the EOS
 // bulk modulus (rho c^2) and the shear modulus, c_P^2 = c^2 + 4 G / (3 rho).
+inline double signal_speed_squared(double bulk_sound_speed_squared, double shear_modulus,
+                                   double density)
+{
+  return bulk_sound_speed_squared + 4.0 * shear_modulus / (3.0 * density);
+}
+
 inline double signal_speed(double bulk_sound_speed_squared, double shear_modulus, double density)
 {
-  return std::sqrt(bulk_sound_speed_squared + 4.0 * shear_modulus / (3.0 * density));
+  return std::sqrt(signal_speed_squared(bulk_sound_speed_squared, shear_modulus, density));
 }
 
 }    // namespace SPHGRAN

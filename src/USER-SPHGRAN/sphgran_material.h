@@ -55,19 +55,28 @@ struct MieGrueneisen {
     return (1.0 - 0.5 * Gamma * eta) * hugoniot(eta) + Gamma * rho * e;
   }
 
-  // Isentropic sound speed squared, c^2 = dp/drho|_e + (p / rho^2) dp/de|_rho,
-  // floored at a small fraction of the reference value: deep in tension the
-  // EOS can give c^2 <= 0, where the scheme still needs a signal speed.
-  double sound_speed_squared(double rho, double e) const
+  // Eq. 27 and the isentropic sound speed squared, c^2 = dp/drho|_e +
+  // (p / rho^2) dp/de|_rho, from one Hugoniot evaluation (the pair style needs
+  // both for every particle every step). c^2 is floored at a small fraction of
+  // the reference value: deep in tension the EOS can give c^2 <= 0, where the
+  // scheme still needs a signal speed.
+  void state(double rho, double e, double &p, double &c2) const
   {
     const double eta = rho * inv_rho0 - 1.0;
     const double ph = hugoniot(eta);
+    p = (1.0 - 0.5 * Gamma * eta) * ph + Gamma * rho * e;
     const double dp_drho = ((1.0 - 0.5 * Gamma * eta) * hugoniot_slope(eta) - 0.5 * Gamma * ph) *
             inv_rho0 + Gamma * e;
-    const double p = (1.0 - 0.5 * Gamma * eta) * ph + Gamma * rho * e;
-    const double c2 = dp_drho + p * Gamma / rho;
+    const double c2_isentropic = dp_drho + p * Gamma / rho;
     const double floor = 0.01 * a0 * inv_rho0;
-    return c2 > floor ? c2 : floor;
+    c2 = c2_isentropic > floor ? c2_isentropic : floor;
+  }
+
+  double sound_speed_squared(double rho, double e) const
+  {
+    double p, c2;
+    state(rho, e, p, c2);
+    return c2;
   }
 };
 
