@@ -27,9 +27,28 @@ using namespace LAMMPS_NS;
 using namespace SPHGRAN;
 
 namespace {
-// layout of the per-atom scratch arrays
-enum { DRHO = 0, GRAD_XX, GRAD_XY, GRAD_YX, GRAD_YY, CORR_XX, CORR_XY, CORR_YY, XSPH_X, XSPH_Y,
+// layout of the per-atom scratch arrays; pass 1 updates the first ten in
+// pairs of adjacent entries, so the order matters
+enum { GRAD_XX = 0, GRAD_XY, GRAD_YX, GRAD_YY, CORR_XX, CORR_XY, CORR_YY, DRHO, XSPH_X, XSPH_Y,
        COLOUR, COLOUR_X, COLOUR_Y, NGRADIENT };
+static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == CORR_XX + 1 &&
+                  DRHO == CORR_YY + 1 && XSPH_Y == XSPH_X + 1,
+              "pass 1 updates these in pairs");
+
+// two doubles in one SSE register (GCC and Clang vector extension): pass 1
+// updates its sums two at a time
+typedef double double2 __attribute__((vector_size(16)));
+inline double2 load2(const double *p)
+{
+  double2 v;
+  memcpy(&v, p, sizeof(v));
+  return v;
+}
+inline void add2(double *p, double2 v)
+{
+  const double2 sum = load2(p) + v;
+  memcpy(p, &sum, sizeof(sum));
+}
 // 8 doubles: one cache line per particle in pass 2
 enum { SR_XX = 0, SR_YY, SR_XY, ART_XX, ART_YY, ART_XY, SOUND, DENSITY, NSTRESS };
 static_assert(NSTRESS == 8 && SOUND == 6 && DENSITY == 7, "update the accessors in the header");
@@ -482,50 +501,49 @@ void PairSPHGranElastic::compute_gradients()
     // XSPH weight with the mean density of the pair (Eq. 26)
     for (int p = 0; p < n; p++) stage_xsph[p] = 2.0 * xsph_scale * w_i[p] / (rhoi + stage_rho[p]);
 
-    // i's sums stay in registers: the j updates below could alias them in memory
-    double si[NGRADIENT] = {0.0};
+    // i's sums stay in registers (the j updates below could alias them in
+    // memory), two at a time: (v_j - v_i)_x grad W, (v_j - v_i)_y grad W,
+    // (x_j - x_i)_x grad W, ((x_j - x_i)_y grad_y W, v_ij . grad W), XSPH
+    const double2 position_i = {xi, yi}, velocity_i = {vxi, vyi};
+    const double2 volume_mass_i = {vol_i, mi};
+    double2 grad_x_i = {0.0, 0.0}, grad_y_i = grad_x_i, corr_x_i = grad_x_i;
+    double2 corr_yy_drho_i = grad_x_i, xsph_i = grad_x_i;
     for (int p = 0; p < n; p++) {
       const int j = j_i[p];
       const Particle &pj = particles[j];
       const double dw_over_r = dw_i[p], xsph_w = stage_xsph[p];
-      const double dx = xi - pj.x, dy = yi - pj.y;
-      const double gx = dw_over_r * dx, gy = dw_over_r * dy;    // grad_i W_ij
-      const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
-      const double mj = pj.mass, vol_j = pj.volume;
-      const double v_dot_grad = dvx * gx + dvy * gy;
+      const double2 d = position_i - load2(&pj.x);
+      const double2 dv = velocity_i - load2(&pj.vx);
+      const double2 volume_mass_j = load2(&pj.volume);
+      const double2 g = dw_over_r * d;    // grad_i W_ij
+      const double v_dot_grad = dv[0] * g[0] + dv[1] * g[1];
 
       // (v_j - v_i) (x) grad_i W and (x_j - x_i) (x) grad_i W, the same for both sides
-      const double gxx = -dvx * gx, gxy = -dvx * gy, gyx = -dvy * gx, gyy = -dvy * gy;
-      const double cxx = -dx * gx, cxy = -dx * gy, cyy = -dy * gy;
+      const double2 grad_x = -dv[0] * g, grad_y = -dv[1] * g, corr_x = -d[0] * g;
+      const double2 corr_yy_drho = {-d[1] * g[1], v_dot_grad};
 
-      si[DRHO] += mj * v_dot_grad;
-      si[GRAD_XX] += vol_j * gxx;
-      si[GRAD_XY] += vol_j * gxy;
-      si[GRAD_YX] += vol_j * gyx;
-      si[GRAD_YY] += vol_j * gyy;
-      si[CORR_XX] += vol_j * cxx;
-      si[CORR_XY] += vol_j * cxy;
-      si[CORR_YY] += vol_j * cyy;
-      si[XSPH_X] -= mj * xsph_w * dvx;
-      si[XSPH_Y] -= mj * xsph_w * dvy;
+      grad_x_i += volume_mass_j[0] * grad_x;
+      grad_y_i += volume_mass_j[0] * grad_y;
+      corr_x_i += volume_mass_j[0] * corr_x;
+      corr_yy_drho_i += volume_mass_j * corr_yy_drho;
+      xsph_i -= (volume_mass_j[1] * xsph_w) * dv;
 
       if (newton_pair || j < nlocal) {
         double *sj = gradient_sums + NGRADIENT * j;
-        sj[DRHO] += mi * v_dot_grad;
-        sj[GRAD_XX] += vol_i * gxx;
-        sj[GRAD_XY] += vol_i * gxy;
-        sj[GRAD_YX] += vol_i * gyx;
-        sj[GRAD_YY] += vol_i * gyy;
-        sj[CORR_XX] += vol_i * cxx;
-        sj[CORR_XY] += vol_i * cxy;
-        sj[CORR_YY] += vol_i * cyy;
-        sj[XSPH_X] += mi * xsph_w * dvx;
-        sj[XSPH_Y] += mi * xsph_w * dvy;
+        add2(sj + GRAD_XX, vol_i * grad_x);
+        add2(sj + GRAD_YX, vol_i * grad_y);
+        add2(sj + CORR_XX, vol_i * corr_x);
+        add2(sj + CORR_YY, volume_mass_i * corr_yy_drho);
+        add2(sj + XSPH_X, (mi * xsph_w) * dv);
       }
     }
-    npairs += n;
     double *sums_i = gradient_sums + NGRADIENT * i;
-    for (int c = 0; c < NGRADIENT; c++) sums_i[c] += si[c];
+    add2(sums_i + GRAD_XX, grad_x_i);
+    add2(sums_i + GRAD_YX, grad_y_i);
+    add2(sums_i + CORR_XX, corr_x_i);
+    add2(sums_i + CORR_YY, corr_yy_drho_i);
+    add2(sums_i + XSPH_X, xsph_i);
+    npairs += n;
   }
   first_pair[inum] = npairs;
   if (colour_flag) compute_colour();
