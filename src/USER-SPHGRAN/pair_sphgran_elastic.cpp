@@ -29,8 +29,22 @@ using namespace SPHGRAN;
 namespace {
 // layout of the per-atom scratch arrays; pass 1 updates the first ten in
 // pairs of adjacent entries, so the order matters
-enum { GRAD_XX = 0, GRAD_XY, GRAD_YX, GRAD_YY, CORR_XX, CORR_XY, CORR_YY, DRHO, XSPH_X, XSPH_Y,
-       COLOUR, COLOUR_X, COLOUR_Y, NGRADIENT };
+enum {
+  GRAD_XX = 0,
+  GRAD_XY,
+  GRAD_YX,
+  GRAD_YY,
+  CORR_XX,
+  CORR_XY,
+  CORR_YY,
+  DRHO,
+  XSPH_X,
+  XSPH_Y,
+  COLOUR,
+  COLOUR_X,
+  COLOUR_Y,
+  NGRADIENT
+};
 static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == CORR_XX + 1 &&
                   DRHO == CORR_YY + 1 && XSPH_Y == XSPH_X + 1,
               "pass 1 updates these in pairs");
@@ -49,8 +63,9 @@ inline void add2(double *p, double2 v)
   const double2 sum = load2(p) + v;
   memcpy(p, &sum, sizeof(sum));
 }
-// 8 doubles: one cache line per particle in pass 2
-enum { SR_XX = 0, SR_YY, SR_XY, ART_XX, ART_YY, ART_XY, SOUND, DENSITY, NSTRESS };
+// 8 doubles: one cache line per particle in pass 2, which reads the columns
+// (xx, xy) and (xy, yy) of each tensor as pairs
+enum { SR_XX = 0, SR_XY, SR_YY, ART_XX, ART_XY, ART_YY, SOUND, DENSITY, NSTRESS };
 static_assert(NSTRESS == 8 && SOUND == 6 && DENSITY == 7, "update the accessors in the header");
 enum { STAGE_GRADIENTS, STAGE_STRESS };
 
@@ -68,8 +83,9 @@ double *material_field(Material &m, int index)
 
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
-    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr), colour(nullptr),
-    comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0), colour_flag(0), ntypes_plus_one(0)
+    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr),
+    colour(nullptr), comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0), colour_flag(0),
+    ntypes_plus_one(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -170,7 +186,8 @@ void PairSPHGranElastic::settings(int narg, char **arg)
                    "Pair style sphgran/elastic: xsph epsilon must be in (0, 1] "
                    "(use 'xsph off' to switch it off)");
     } else if (key == "gradient") {
-      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "plain")))
+      if (iarg + 1 >= narg ||
+          (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "plain")))
         error->all(FLERR, "Pair style sphgran/elastic: gradient must be 'corrected' or 'plain'");
       corrected_gradient_flag = strcmp(arg[iarg + 1], "corrected") == 0;
       iarg += 2;
@@ -246,8 +263,8 @@ void PairSPHGranElastic::parse_coeff_values(int narg, int iarg, char **arg, Mate
             }
           if (!known)
             error->one(FLERR,
-                       "Unknown key {} in material file {} (expected rho0, c, S, Gamma, G, E)",
-                       key, source);
+                       "Unknown key {} in material file {} (expected rho0, c, S, Gamma, G, E)", key,
+                       source);
         }
       } catch (TokenizerException &e) {
         error->one(FLERR, "Error reading material file {}: {}", source, e.what());
@@ -284,16 +301,19 @@ void PairSPHGranElastic::parse_coeff_values(int narg, int iarg, char **arg, Mate
 
   for (int k = 0; k < NMATERIAL; k++)
     if (!have[k])
-      error->all(FLERR, "Pair_coeff sphgran/elastic: material value {} is missing (give it in "
-                        "the material file or as '{} <value>')",
+      error->all(FLERR,
+                 "Pair_coeff sphgran/elastic: material value {} is missing (give it in "
+                 "the material file or as '{} <value>')",
                  material_keys[k], material_keys[k]);
   if (h <= 0.0 || dp <= 0.0)
-    error->all(FLERR, "Pair_coeff sphgran/elastic: smoothing length h and particle spacing dp "
-                      "must be given and > 0 (the paper uses h = 1.5 dp)");
+    error->all(FLERR,
+               "Pair_coeff sphgran/elastic: smoothing length h and particle spacing dp "
+               "must be given and > 0 (the paper uses h = 1.5 dp)");
   if (material.rho0 <= 0.0 || material.c0 <= 0.0 || material.G < 0.0 || material.E <= 0.0 ||
       material.Gamma < 0.0 || material.S < 1.0)
-    error->all(FLERR, "Pair_coeff sphgran/elastic: need rho0 > 0, c > 0, S >= 1, Gamma >= 0, "
-                      "G >= 0 and E > 0");
+    error->all(FLERR,
+               "Pair_coeff sphgran/elastic: need rho0 > 0, c > 0, S >= 1, Gamma >= 0, "
+               "G >= 0 and E > 0");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -350,8 +370,9 @@ void PairSPHGranElastic::set_reference_density()
 double PairSPHGranElastic::init_one(int i, int j)
 {
   if (!setflag[i][i] || !setflag[j][j])
-    error->all(FLERR, "Pair style sphgran/elastic: no material for atom type {}; add pair_coeff "
-                      "{} {} <material> h <value> dp <value>",
+    error->all(FLERR,
+               "Pair style sphgran/elastic: no material for atom type {}; add pair_coeff "
+               "{} {} <material> h <value> dp <value>",
                setflag[i][i] ? j : i, setflag[i][i] ? j : i, setflag[i][i] ? j : i);
   const double h = 0.5 * (smoothing_length[i][i] + smoothing_length[j][j]);
   const double dp = 0.5 * (spacing[i][i] + spacing[j][j]);
@@ -371,7 +392,8 @@ double PairSPHGranElastic::min_smoothing_length() const
 {
   double hmin = 0.0;
   for (int i = 1; i <= atom->ntypes; i++)
-    if (setflag[i][i] && (hmin == 0.0 || smoothing_length[i][i] < hmin)) hmin = smoothing_length[i][i];
+    if (setflag[i][i] && (hmin == 0.0 || smoothing_length[i][i] < hmin))
+      hmin = smoothing_length[i][i];
   return hmin;
 }
 
@@ -438,8 +460,8 @@ void PairSPHGranElastic::compute_gradients()
   memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
   const int nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
-    particles[i] = {x[i][0], x[i][1], v[i][0],    v[i][1], rmass[i] / rho[i],
-                    rmass[i], rho[i], molecule[i], type[i]};
+    particles[i] = {x[i][0],  x[i][1], v[i][0],     v[i][1], rmass[i] / rho[i],
+                    rmass[i], rho[i],  molecule[i], type[i]};
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -552,8 +574,8 @@ void PairSPHGranElastic::compute_gradients()
 void PairSPHGranElastic::PairStage::resize(int n)
 {
   if ((int) r_squared.size() >= n) return;
-  for (auto *column : {&r_squared, &inv_h, &alpha_d, &rho, &xsph_weight, &v_dot_x,
-                        &h, &mean_sound_speed, &mean_density, &viscosity})
+  for (auto *column : {&r_squared, &inv_h, &alpha_d, &rho, &xsph_weight, &v_dot_x, &h,
+                       &mean_sound_speed, &mean_density, &viscosity})
     column->resize(n);
 }
 
@@ -658,7 +680,8 @@ void PairSPHGranElastic::update_particles()
     const MieGrueneisen &state = eos[type[i]];
     double pressure, sound2;
     state.state(rho[i], esph[i], pressure, sound2);
-    const Tensor2 sigma = total_stress(pressure, deviatoric(0, 0), deviatoric(1, 1), deviatoric(0, 1));
+    const Tensor2 sigma =
+        total_stress(pressure, deviatoric(0, 0), deviatoric(1, 1), deviatoric(0, 1));
     const double inv_rho2 = 1.0 / (rho[i] * rho[i]);
     ti[SR_XX] = sigma(0, 0) * inv_rho2;
     ti[SR_YY] = sigma(1, 1) * inv_rho2;
@@ -713,7 +736,12 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
     const double *ti = stress_terms + NSTRESS * i;
     const Particle &pi = particles[i];
     const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy, mi = pi.mass;
-    double fxi = 0.0, fyi = 0.0, dei = 0.0;
+    const double2 position_i = {xi, yi}, velocity_i = {vxi, vyi};
+    // columns (xx, xy) and (xy, yy) of sigma_i / rho_i^2 and of R_i
+    const double2 stress_x_i = load2(ti + SR_XX), stress_y_i = load2(ti + SR_XY);
+    const double2 art_x_i = load2(ti + ART_XX), art_y_i = load2(ti + ART_XY);
+    double2 force_i = {0.0, 0.0};
+    double dei = 0.0;
     const int itype = pi.type;
     const int *j_i = pair_j.data() + first_pair[ii];
     const double *w_i = pair_w.data() + first_pair[ii];
@@ -739,28 +767,29 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
       const int j = j_i[p];
       const Particle &pj = particles[j];
       const int pair_index = itype * ntypes_plus_one + pj.type;
-      const double dx = xi - pj.x, dy = yi - pj.y, w = w_i[p];
-      const double gx = dw_i[p] * dx, gy = dw_i[p] * dy;
+      const double2 d = position_i - load2(&pj.x);
+      const double2 dv = velocity_i - load2(&pj.vx);
+      const double2 g = dw_i[p] * d;    // grad_i W_ij
       const double *tj = stress_terms + NSTRESS * j;
-      const double dvx = vxi - pj.vx, dvy = vyi - pj.vy;
       const double mj = pj.mass;
 
-      // sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I   (Eq. 11)
-      double axx = ti[SR_XX] + tj[SR_XX];
-      double ayy = ti[SR_YY] + tj[SR_YY];
-      const double axy = ti[SR_XY] + tj[SR_XY];
+      // columns of A = sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I   (Eq. 11)
+      double2 column_x = stress_x_i + load2(tj + SR_XX);
+      double2 column_y = stress_y_i + load2(tj + SR_XY);
       if (viscosity_flag) {
-        axx -= stage_viscosity[p];
-        ayy -= stage_viscosity[p];
+        const double2 viscosity_x = {stage_viscosity[p], 0.0},
+                      viscosity_y = {0.0, stage_viscosity[p]};
+        column_x -= viscosity_x;
+        column_y -= viscosity_y;
       }
 
       // energy, Eq. 15: -1/2 m_j (A : (v_ij (x) grad_i W))
-      const double work = dvx * (axx * gx + axy * gy) + dvy * (axy * gx + ayy * gy);
+      const double2 a_g = column_x * g[0] + column_y * g[1];
+      const double work = dv[0] * a_g[0] + dv[1] * a_g[1];
 
       // artificial stress (R_i + R_j) f_ij^n, Eq. 16-17
-      double bxx = axx, byy = ayy, bxy = axy;
       if (artificial_stress_flag) {
-        const double fij = w * inv_w_spacing[pair_index];
+        const double fij = w_i[p] * inv_w_spacing[pair_index];
         double fn;
         if (integer_exponent_4) {
           const double f2 = fij * fij;
@@ -768,26 +797,21 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
         } else {
           fn = pow(fij, n_exponent);
         }
-        bxx += (ti[ART_XX] + tj[ART_XX]) * fn;
-        byy += (ti[ART_YY] + tj[ART_YY]) * fn;
-        bxy += (ti[ART_XY] + tj[ART_XY]) * fn;
+        column_x += (art_x_i + load2(tj + ART_XX)) * fn;
+        column_y += (art_y_i + load2(tj + ART_XY)) * fn;
       }
 
-      const double mm = mi * mj;
-      const double fx = mm * (bxx * gx + bxy * gy);
-      const double fy = mm * (bxy * gx + byy * gy);
-      fxi += fx;
-      fyi += fy;
+      const double2 force = (mi * mj) * (column_x * g[0] + column_y * g[1]);
+      force_i += force;
       dei -= 0.5 * mj * work;
       if (newton_pair || j < nlocal) {
-        f[j][0] -= fx;
-        f[j][1] -= fy;
+        add2(f[j], -force);
         desph[j] -= 0.5 * mi * work;
       }
-      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, 0.0, dx, dy, 0.0);
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, force[0], force[1], 0.0, d[0], d[1], 0.0);
     }
-    f[i][0] += fxi;
-    f[i][1] += fyi;
+    add2(f[i], force_i);
     desph[i] += dei;
   }
 }
@@ -910,7 +934,8 @@ void *PairSPHGranElastic::extract(const char *name, int &dim)
 
 double PairSPHGranElastic::memory_usage()
 {
-  return (double) nmax * ((NGRADIENT + NSTRESS + 2) * sizeof(double) + sizeof(Particle) + sizeof(Colour)) +
+  return (double) nmax *
+      ((NGRADIENT + NSTRESS + 2) * sizeof(double) + sizeof(Particle) + sizeof(Colour)) +
       (double) pair_j.capacity() * (sizeof(int) + 2 * sizeof(double)) +
       (double) first_pair.capacity() * sizeof(int);
 }

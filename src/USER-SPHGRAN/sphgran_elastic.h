@@ -19,8 +19,8 @@ using Tensor2 = Eigen::Matrix2d;
 // W = (L - L^T)/2 is the rotation rate (Eq. 6), L = grad v (L_ab = dv_a/dx_b).
 // e' is the deviatoric strain rate of plane strain: the in-plane strain rate
 // minus a third of its trace, since e_zz = 0 (reading: the paper is silent).
-inline Tensor2 jaumann_stress_rate(const Tensor2 &deviatoric_stress, const Tensor2 &velocity_gradient,
-                                   double shear_modulus)
+inline Tensor2 jaumann_stress_rate(const Tensor2 &deviatoric_stress,
+                                   const Tensor2 &velocity_gradient, double shear_modulus)
 {
   const Tensor2 strain_rate = 0.5 * (velocity_gradient + velocity_gradient.transpose());
   const Tensor2 rotation_rate = 0.5 * (velocity_gradient - velocity_gradient.transpose());
@@ -34,8 +34,9 @@ inline Tensor2 jaumann_stress_rate(const Tensor2 &deviatoric_stress, const Tenso
 // v_dot_x = (v_i - v_j).(x_i - x_j); the 0.01 h^2 keeps mu finite as r -> 0.
 // Receding pairs (v_dot_x >= 0) get mu = 0 without a branch, so that the
 // loop below vectorises.
-inline double artificial_viscosity(double v_dot_x, double r_squared, double h, double mean_sound_speed,
-                                   double mean_density, double alpha, double beta)
+inline double artificial_viscosity(double v_dot_x, double r_squared, double h,
+                                   double mean_sound_speed, double mean_density, double alpha,
+                                   double beta)
 {
   const double approach = 0.5 * (v_dot_x - std::fabs(v_dot_x));    // min(v_dot_x, 0)
   // mu = h approach / d; Pi = mu (-alpha c + beta mu) / rho, with one division
@@ -46,7 +47,8 @@ inline double artificial_viscosity(double v_dot_x, double r_squared, double h, d
 
 // Pi_ij for n pairs at once (the pair loop stages them column by column)
 inline void artificial_viscosity_pairs(int n, const double *__restrict v_dot_x,
-                                       const double *__restrict r_squared, const double *__restrict h,
+                                       const double *__restrict r_squared,
+                                       const double *__restrict h,
                                        const double *__restrict mean_sound_speed,
                                        const double *__restrict mean_density, double alpha,
                                        double beta, double *__restrict viscosity)

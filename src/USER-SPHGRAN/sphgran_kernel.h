@@ -77,9 +77,9 @@ struct CubicSpline2D {
 // without branches or aliasing that the compiler vectorises, so that the
 // square roots and divisions of a particle's pairs run side by side instead
 // of stalling the accumulation that needs them.
-inline void evaluate_pairs(int n, const double *__restrict r_squared, const double *__restrict inv_h,
-                           const double *__restrict alpha_d, double *__restrict w,
-                           double *__restrict dw_over_r)
+inline void evaluate_pairs(int n, const double *__restrict r_squared,
+                           const double *__restrict inv_h, const double *__restrict alpha_d,
+                           double *__restrict w, double *__restrict dw_over_r)
 {
   for (int p = 0; p < n; p++)
     cubic_spline_2d(std::sqrt(r_squared[p]), inv_h[p], alpha_d[p], w[p], dw_over_r[p]);

@@ -12,16 +12,17 @@
 namespace SPHGRAN {
 
 struct Material {
-  double rho0 = 0.0;         // reference density (kg/m^3)
-  double c0 = 0.0;           // bulk sound speed c of Table 1 (m/s)
-  double S = 0.0;            // Hugoniot slope (Eq. 31-32)
-  double Gamma = 0.0;        // Grueneisen parameter (Eq. 27)
-  double G = 0.0;            // shear modulus (Pa), Jaumann rate Eq. 5
-  double E = 0.0;            // elastic modulus (Pa), contact stiffness Eq. 36
+  double rho0 = 0.0;     // reference density (kg/m^3)
+  double c0 = 0.0;       // bulk sound speed c of Table 1 (m/s)
+  double S = 0.0;        // Hugoniot slope (Eq. 31-32)
+  double Gamma = 0.0;    // Grueneisen parameter (Eq. 27)
+  double G = 0.0;        // shear modulus (Pa), Jaumann rate Eq. 5
+  double E = 0.0;        // elastic modulus (Pa), contact stiffness Eq. 36
 
-  double a0() const { return rho0 * c0 * c0; }                             // Eq. 30
-  double b0() const { return a0() * (1.0 + 2.0 * (S - 1.0)); }             // Eq. 31
-  double c0_coeff() const { return a0() * (2.0 * (S - 1.0) + 3.0 * (S - 1.0) * (S - 1.0)); } // Eq. 32
+  double a0() const { return rho0 * c0 * c0; }                    // Eq. 30
+  double b0() const { return a0() * (1.0 + 2.0 * (S - 1.0)); }    // Eq. 31
+  // Eq. 32
+  double c0_coeff() const { return a0() * (2.0 * (S - 1.0) + 3.0 * (S - 1.0) * (S - 1.0)); }
 };
 
 // The Mie-Grueneisen pressure, Eq. 27-29, with its isentropic sound speed.
@@ -31,8 +32,7 @@ struct MieGrueneisen {
 
   MieGrueneisen() = default;
   explicit MieGrueneisen(const Material &m) :
-      rho0(m.rho0), inv_rho0(1.0 / m.rho0), Gamma(m.Gamma), a0(m.a0()), b0(m.b0()),
-      c0(m.c0_coeff())
+      rho0(m.rho0), inv_rho0(1.0 / m.rho0), Gamma(m.Gamma), a0(m.a0()), b0(m.b0()), c0(m.c0_coeff())
   {
   }
 
@@ -65,8 +65,8 @@ struct MieGrueneisen {
     const double eta = rho * inv_rho0 - 1.0;
     const double ph = hugoniot(eta);
     p = (1.0 - 0.5 * Gamma * eta) * ph + Gamma * rho * e;
-    const double dp_drho = ((1.0 - 0.5 * Gamma * eta) * hugoniot_slope(eta) - 0.5 * Gamma * ph) *
-            inv_rho0 + Gamma * e;
+    const double dp_drho =
+        ((1.0 - 0.5 * Gamma * eta) * hugoniot_slope(eta) - 0.5 * Gamma * ph) * inv_rho0 + Gamma * e;
     const double c2_isentropic = dp_drho + p * Gamma / rho;
     const double floor = 0.01 * a0 * inv_rho0;
     c2 = c2_isentropic > floor ? c2_isentropic : floor;
