@@ -49,3 +49,8 @@ add_test(NAME jamming_reproducible
 # a seconds-long subset of the benchmark suite (bench/ itself is not part of the tests)
 add_test(NAME bench_smoke
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_bench.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_bench)
+
+# a hang (ranks that disagree on a collective, say) fails its test instead of
+# stalling the suite; the longest test takes about 20 s
+get_property(sphgran_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${sphgran_tests} PROPERTIES TIMEOUT 300)

@@ -95,7 +95,10 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
 // session (both re-evaluate forces at the start of a run) to round-off.
 TEST(Restart, ContinuesAsIfNotStopped)
 {
-  const std::string file = "sphgran_restart_test.bin";
+  // one file per rank count: ctest runs this test on 1 and on 2 ranks at once
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  const std::string file = "sphgran_restart_test." + std::to_string(nprocs) + ".bin";
   State continued, restarted;
   {
     Lammps lmp;
