@@ -36,7 +36,8 @@ from matplotlib.collections import LineCollection  # noqa: E402
 COLUMNS = {"TimeStep": "step", "f_cyc[3]": "cycle", "f_cyc[4]": "stage", "c_phi[1]": "phi", "v_phi": "phi",
            "c_phi[2]": "phi_sph", "c_z[1]": "z", "c_z[2]": "z_nr", "c_z[3]": "rattlers", "c_p[4]": "p_walls",
            "v_pwalls": "p_walls", "c_p[8]": "p_contacts", "v_pcontacts": "p_contacts",
-           "c_p[12]": "p_total", "v_ptotal": "p_total", "f_contact[3]": "penetration", "v_overlap": "overlap", "c_order[1]": "psi6", "c_order[2]": "psi6_local"}
+           "c_p[12]": "p_total", "v_ptotal": "p_total", "f_contact[3]": "penetration", "v_overlap": "overlap", "c_order[1]": "psi6", "c_order[2]": "psi6_local",
+           "v_disk_speed": "disk_speed", "v_disk_spin": "disk_spin"}
 STAGES = {1: "compress", 2: "hold", 3: "expand", 4: "hold"}
 
 
@@ -227,6 +228,8 @@ def report(run):
     for c, stage, m in held_states(run.series):
         walls = m["p_walls"] if m["p_walls"] else float("nan")
         extra = f", psi6 {m['psi6']:.3f}" if "psi6" in m else ""
+        if "disk_speed" in m:
+            extra += f", disk speed {m['disk_speed']:.2f} m/s, spin {m['disk_spin']:.2f} m/s"
         print(f"{run.label}: cycle {c} {STAGES[stage]} ({'compressed' if stage == 2 else 'expanded'}): "
               f"phi {m['phi']:.4f}, P walls {m['p_walls'] / 1e6:.3f} MPa, contacts {m['p_contacts'] / 1e6:.3f} "
               f"({m['p_contacts'] / walls:.3f}), contacts + kinetic {m['p_total'] / 1e6:.3f} "
