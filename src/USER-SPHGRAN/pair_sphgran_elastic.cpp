@@ -711,7 +711,6 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
   double **f = atom->f;
   double **vest = atom->vest;
   double *desph = atom->desph;
-  const double *rmass = atom->rmass;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double n_exponent = artificial_stress_exponent;
