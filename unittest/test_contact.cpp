@@ -30,7 +30,8 @@ std::vector<double> fix_column(Lammps &lmp, const std::string &fix_id, int colum
 
 // two lead disks on the x axis moving towards each other at +-speed, the
 // second offset by `offset` in y; their outlines are 0.4 mm apart
-std::vector<std::string> two_disks(double speed, double offset, int particles = 61)
+std::vector<std::string> two_disks(double speed, double offset, int particles = 61,
+                                   const std::string &contact_options = "")
 {
   auto scene = disk_scene(particles, "");
   const double half = RADIUS + 0.2e-3;
@@ -38,9 +39,9 @@ std::vector<std::string> two_disks(double speed, double offset, int particles = 
                {"create_atoms 0 single -" + std::to_string(half) + " 0 0 mol disk 1 rotate 0 0 0 1",
                 "create_atoms 0 single " + std::to_string(half) + " " + std::to_string(offset) +
                     " 0 mol disk 2 rotate 0 0 0 1",
-                "fix int all sphgran/integrate", "fix contact all sphgran/contact",
-                "group a molecule 1", "group b molecule 2",
-                "velocity a set " + std::to_string(speed) + " 0 NULL",
+                "fix int all sphgran/integrate",
+                "fix contact all sphgran/contact " + contact_options, "group a molecule 1",
+                "group b molecule 2", "velocity a set " + std::to_string(speed) + " 0 NULL",
                 "velocity b set -" + std::to_string(speed) + " 0 NULL"});
   return scene;
 }
@@ -133,51 +134,96 @@ TEST(Collision, HeadOnConservesMomentumAndBounces)
   ::testing::Test::RecordProperty("closest_approach_over_d0", as_text(closest));
 }
 
-// Oblique (offset 0.4 R, 1 m/s): linear momentum exact at any resolution.
-// The pair forces act along the particles' normals at two points, so the
-// total angular momentum is not conserved, and the discrete rim limits how
-// well the contact normal is resolved. With 127 particles per disk the
-// collision dissipates energy and deflects the disks as frictionless circles
-// with the measured restitution would (within 15%); with 61 (a 24-particle
-// rim) it does neither: measured, in doc/fix_sphgran_contact.rst.
+namespace {
+
+// frictionless equal circles at +-1 m/s, offset 0.4 R: the normal relative
+// velocity reverses with restitution e, the tangential one is kept
+struct Oblique {
+  double restitution, deflection_over_ideal, energy_change, angular_momentum_change,
+      contact_angular_impulse;
+};
+
+Oblique oblique_collision(int particles, const std::string &normal)
+{
+  Lammps lmp;
+  lmp.cmds(two_disks(1.0, 0.4 * RADIUS, particles, "normal " + normal));
+  lmp.cmds({"timestep 5e-8", "compute ke all ke", "compute e all property/atom esph",
+            "variable me atom mass*c_e", "compute ie all reduce sum v_me",
+            "variable etot equal c_ke+c_ie",
+            "fix couple all ave/time 1 1 1 f_contact[4] ave running",
+            "thermo_style custom step v_etot f_couple", "run 0"});
+  const Motion before = motion(lmp);
+  const double energy_before = lmp.equal("v_etot");
+  const int steps = 12000;
+  lmp.cmd("run " + std::to_string(steps));
+  const Motion after = motion(lmp);
+  const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
+  EXPECT_NEAR(after.px, before.px, 1e-12 * scale) << particles << " " << normal;
+  EXPECT_NEAR(after.py, before.py, 1e-12 * scale) << particles << " " << normal;
+  EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0) << particles << " " << normal;    // apart again
+
+  const double half = RADIUS + 0.2e-3, offset = 0.4 * RADIUS;
+  const double angle = std::atan2(offset, 2.0 * half);    // line of centres
+  const double normal_speed = 2.0 * std::cos(angle);
+  const double relative_x = after.vbx - after.vax;
+  Oblique o;
+  o.restitution =
+      (relative_x + 2.0 * std::sin(angle) * std::sin(angle)) / (normal_speed * std::cos(angle));
+  const double ideal_vay = -0.5 * (1.0 + o.restitution) * normal_speed * std::sin(angle);
+  o.deflection_over_ideal = lmp.equal("vcm(a,y)") / ideal_vay;
+  o.energy_change = lmp.equal("v_etot") / energy_before - 1.0;
+  o.angular_momentum_change = (after.lz - before.lz) / before.lz;
+  // the running mean has steps + 1 samples, the one of run 0 being 0
+  o.contact_angular_impulse = lmp.equal("f_couple") * (steps + 1) * 5e-8 / before.lz;
+  const std::string tag = normal + "_" + std::to_string(particles);
+  ::testing::Test::RecordProperty("deflection_over_ideal_" + tag, as_text(o.deflection_over_ideal));
+  ::testing::Test::RecordProperty("restitution_" + tag, as_text(o.restitution));
+  ::testing::Test::RecordProperty("energy_relative_change_" + tag, as_text(o.energy_change));
+  ::testing::Test::RecordProperty("angular_momentum_relative_change_" + tag,
+                                  as_text(o.angular_momentum_change));
+  ::testing::Test::RecordProperty("contact_angular_impulse_over_L_" + tag,
+                                  as_text(o.contact_angular_impulse));
+  return o;
+}
+
+}    // namespace
+
+// Oblique, the paper's normal (Eq. 41): linear momentum exact at any
+// resolution. The pair forces act along the particles' normals at two
+// points, so they exert a couple and the total angular momentum is not
+// conserved; the discrete rim limits how well the contact normal is resolved.
+// With 127 particles per disk the collision dissipates energy and deflects
+// the disks as frictionless circles with the measured restitution would
+// (within 15%); with 61 (a 24-particle rim) it does neither: measured, in
+// doc/fix_sphgran_contact.rst.
 TEST(Collision, ObliqueConservesLinearMomentumAndDeflectsAtFineResolution)
 {
   for (int particles : {61, 127}) {
-    Lammps lmp;
-    lmp.cmds(two_disks(1.0, 0.4 * RADIUS, particles));
-    lmp.cmds({"timestep 5e-8", "compute ke all ke", "compute e all property/atom esph",
-              "variable me atom mass*c_e", "compute ie all reduce sum v_me",
-              "variable etot equal c_ke+c_ie", "thermo_style custom step v_etot", "run 0"});
-    const Motion before = motion(lmp);
-    const double energy_before = lmp.equal("v_etot");
-    lmp.cmd("run 12000");
-    const Motion after = motion(lmp);
-    const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
-    EXPECT_NEAR(after.px, before.px, 1e-12 * scale) << particles;
-    EXPECT_NEAR(after.py, before.py, 1e-12 * scale) << particles;
-    EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0) << particles;    // apart again
-
-    // frictionless equal circles: the normal relative velocity reverses with
-    // restitution e, the tangential one is kept
-    const double half = RADIUS + 0.2e-3, offset = 0.4 * RADIUS;
-    const double angle = std::atan2(offset, 2.0 * half);    // line of centres
-    const double normal_speed = 2.0 * std::cos(angle);
-    const double vay = lmp.equal("vcm(a,y)");
-    const double relative_x = after.vbx - after.vax;
-    const double restitution = (relative_x + 2.0 * std::sin(angle) * std::sin(angle)) /
-        (normal_speed * std::cos(angle));
-    const double ideal_vay = -0.5 * (1.0 + restitution) * normal_speed * std::sin(angle);
-    const double energy_change = lmp.equal("v_etot") / energy_before - 1.0;
-    const std::string tag = std::to_string(particles);
-    ::testing::Test::RecordProperty("deflection_over_ideal_" + tag, as_text(vay / ideal_vay));
-    ::testing::Test::RecordProperty("restitution_" + tag, as_text(restitution));
-    ::testing::Test::RecordProperty("energy_relative_change_" + tag, as_text(energy_change));
-    ::testing::Test::RecordProperty("angular_momentum_relative_change_" + tag,
-                                    as_text((after.lz - before.lz) / before.lz));
+    const Oblique o = oblique_collision(particles, "average");
+    // the couple of the pair forces (f_contact[4]) is what changes the
+    // angular momentum; the rest, 2-3% of it, is the couples of the SPH
+    // stress of the disks
+    EXPECT_GT(std::fabs(o.contact_angular_impulse), 0.2) << particles;
+    EXPECT_NEAR(o.angular_momentum_change, o.contact_angular_impulse, 0.05) << particles;
     if (particles == 127) {
-      EXPECT_LT(energy_change, 0.0);
-      EXPECT_NEAR(vay / ideal_vay, 1.0, 0.15);
+      EXPECT_LT(o.energy_change, 0.0);
+      EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.15);
     }
+  }
+}
+
+// Oblique, normal central: every pair force lies on the line of its two
+// particles, so the contact exerts no couple (angular impulse 0 to
+// round-off), and its elastic part derives from a potential, so the
+// collision cannot gain energy. What still changes the angular momentum is
+// the SPH stress of the disks (measured, in doc/fix_sphgran_contact.rst).
+TEST(Collision, CentralNormalExertsNoCoupleAndDissipates)
+{
+  for (int particles : {61, 127}) {
+    const Oblique o = oblique_collision(particles, "central");
+    EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-12) << particles;
+    EXPECT_LT(o.energy_change, 0.0) << particles;
+    EXPECT_GT(o.restitution, 0.5) << particles;
   }
 }
 

@@ -123,6 +123,8 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "fix c all sphgran/contact critical_angle 200", "critical_angle must be in");
   expect_error(scene, "fix c all sphgran/contact frobnicate 1", "Unknown fix sphgran/contact keyword");
   expect_error(scene, "fix c all sphgran/contact interior maybe", "Expected boolean parameter");
+  expect_error(scene, "fix c all sphgran/contact normal radial",
+               "normal must be 'average' \\(Eq. 41\\) or 'central'");
   expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
   expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
   expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");

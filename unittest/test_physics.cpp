@@ -308,6 +308,18 @@ TEST(ContactLaw, AverageNormalOnFlatCurvedAndCornerContacts)
   EXPECT_FALSE(average_normal({1, 0}, {1, 0}, {0.5, 0.0}, cos_c, n));
 }
 
+// normal central: along the line of the centres, so the penetration is
+// (d_i + d_j)/2 - |r_ij| whatever the particles' boundary normals
+TEST(ContactLaw, CentralNormalFollowsTheLineOfCentres)
+{
+  Vec2 n;
+  ASSERT_TRUE(central_normal({0.3, -0.4}, n));
+  EXPECT_DOUBLE_EQ(n.x, 0.6);
+  EXPECT_DOUBLE_EQ(n.y, -0.8);
+  EXPECT_DOUBLE_EQ(penetration(1.0, 1.0, {0.3, -0.4}, n), 0.5);
+  EXPECT_FALSE(central_normal({0.0, 0.0}, n));    // coincident: no direction
+}
+
 TEST(ContactLaw, PenetrationAndRepulsiveTraction)
 {
   const Vec2 n = {1, 0};

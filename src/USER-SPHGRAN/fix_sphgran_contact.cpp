@@ -37,9 +37,9 @@ enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
 /* ---------------------------------------------------------------------- */
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)),
-    interior(1), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
-    stats{0.0, 0.0, 0.0}, detect_now(1)
+    Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)), interior(1),
+    central(0), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr),
+    list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -47,7 +47,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
   size_peratom_cols = NBOUNDARY;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = 3;
+  size_vector = 4;
   global_freq = 1;
   extvector = 0;
   virial_global_flag = virial_peratom_flag = 1;
@@ -59,6 +59,16 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 1 >= narg) error->all(FLERR, "Fix sphgran/contact: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "interior") == 0) {
       interior = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+      continue;
+    }
+    if (strcmp(arg[iarg], "normal") == 0) {
+      if (strcmp(arg[iarg + 1], "average") && strcmp(arg[iarg + 1], "central"))
+        error->all(FLERR,
+                   "Fix sphgran/contact: normal must be 'average' (Eq. 41) or 'central' (along "
+                   "the line of the particle centres), not {}",
+                   arg[iarg + 1]);
+      central = strcmp(arg[iarg + 1], "central") == 0;
       iarg += 2;
       continue;
     }
@@ -81,7 +91,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix sphgran/contact keyword: {} (expected threshold, critical_angle, "
-                 "area, every, interior)",
+                 "area, every, interior, normal)",
                  arg[iarg]);
     }
     iarg += 2;
@@ -193,7 +203,7 @@ void FixSPHGranContact::post_force(int vflag)
   const int ntp1 = atom->ntypes + 1;
 
   contacts.clear();
-  double ncontacts = 0.0, deepest = 0.0, nboundary = 0.0;
+  double ncontacts = 0.0, deepest = 0.0, nboundary = 0.0, couple = 0.0;
   for (int i = 0; i < nlocal; i++) nboundary += boundary[i][FLAG];
 
   const int inum = list->inum;
@@ -224,7 +234,9 @@ void FixSPHGranContact::post_force(int vflag)
 
       Vec2 n_av;
       const Vec2 n_j = {boundary[j][NORMAL_X], boundary[j][NORMAL_Y]};
-      if (!contact_normal(i_boundary, j_boundary, n_i, n_j, r_ij, cos_critical, n_av)) continue;
+      if (central ? !central_normal(r_ij, n_av)
+                  : !contact_normal(i_boundary, j_boundary, n_i, n_j, r_ij, cos_critical, n_av))
+        continue;
       const double depth = penetration(d_i, d_j, r_ij, n_av);
       if (depth <= 0.0) continue;
       const double rate =
@@ -261,6 +273,7 @@ void FixSPHGranContact::post_force(int vflag)
         contacts.push_back({molecule[i], molecule[j], fx, fy, x[i][0] + 0.5 * r_ij.x,
                             x[i][1] + 0.5 * r_ij.y});
         ncontacts += 1.0;
+        couple += r_ij.x * fy - r_ij.y * fx;    // x_i x (-f) + x_j x f
         deepest = std::max(deepest, depth / (0.5 * (d_i + d_j)));
       }
     }
@@ -268,6 +281,7 @@ void FixSPHGranContact::post_force(int vflag)
   stats[0] = ncontacts;
   stats[1] = nboundary;
   stats[2] = deepest;
+  stats[3] = couple;
 }
 
 /* ----------------------------------------------------------------------
@@ -338,7 +352,7 @@ std::vector<double> FixSPHGranContact::disk_centres()
 
 /* ----------------------------------------------------------------------
    1: touching particle pairs, 2: boundary particles, 3: largest
-   penetration over d0 (all over the last step)
+   penetration over d0, 4: couple of the pair forces (all of the last step)
 ------------------------------------------------------------------------- */
 
 double FixSPHGranContact::compute_vector(int n)

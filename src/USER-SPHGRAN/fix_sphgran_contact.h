@@ -62,6 +62,7 @@ class FixSPHGranContact : public Fix {
   double threshold;        // colour below this marks a boundary particle
   double cos_critical;     // cos of the critical angle of Eq. 41
   int interior;            // boundary particles also meet the other disk's interior ones
+  int central;             // push along x_j - x_i instead of Eq. 41's normal
   double area_factor;      // contact length A_i per boundary particle, in d0
   int every;               // steps between boundary re-detections
   double **boundary;       // per atom: flag (0/1), outward normal x, y
@@ -69,7 +70,10 @@ class FixSPHGranContact : public Fix {
   class NeighList *list;
   std::vector<double> detection_sq;    // Eq. 40 distance squared, per type pair
   std::vector<ParticleContact> contacts;
-  double stats[3];         // particle contacts, boundary particles, largest penetration / d0
+  // particle contacts, boundary particles, largest penetration / d0, and the
+  // couple of the pair forces (the rate at which they change the total
+  // angular momentum; 0 for central forces)
+  double stats[4];
   int detect_now;
 
   void detect_boundary();

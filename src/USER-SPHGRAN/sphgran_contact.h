@@ -107,6 +107,21 @@ inline bool contact_normal(bool i_boundary, bool j_boundary, const Vec2 &n_i, co
   return false;
 }
 
+// Reading beyond the paper (fix sphgran/contact normal central): the pair
+// pushes along the line of the particle centres. Each pair force is then
+// central, so the contact conserves angular momentum exactly, and the
+// penetration (d_i + d_j)/2 - |r_ij| depends on the distance alone, so its
+// elastic part derives from a potential: sliding rims cannot gain energy.
+// The mirror image behind a planar wall is this case, whichever normal is
+// chosen. Returns false for coincident particles.
+inline bool central_normal(const Vec2 &r_ij, Vec2 &n_av)
+{
+  const double distance = std::sqrt(dot(r_ij, r_ij));
+  if (distance <= 0.0) return false;
+  n_av = {r_ij.x / distance, r_ij.y / distance};
+  return true;
+}
+
 // Eq. 42: penetration (positive when the particles overlap along n_av) and
 // its rate. Reading: the signed projection r_ij . n_av replaces |r_ij . n_av|,
 // so that the penetration keeps growing if a particle passes the other's
