@@ -14,14 +14,17 @@ stage_decks() {
   done
 }
 
-# calibrate_twin LMP P SPEED [calibrate_dem.py options]: in the jamming-dem run
+# calibrate_twin LMP P SPEED NORMAL [calibrate_dem.py options]: in the jamming-dem run
 # folder, the stiffnesses (columns of one and two SPH disks) and the
 # restitution (a bounce at SPEED) of the DEM twin for disks of P particles
+# whose contact pair force has fix sphgran/contact normal NORMAL
 calibrate_twin() {
-  local lmp=$1 p=$2 speed=$3
-  shift 3
-  for d in 1 2; do "$lmp" -in in.calibrate -var P "$p" -var disks $d -log "log.calibrate.$d" -screen none; done
+  local lmp=$1 p=$2 speed=$3 normal=$4
+  shift 4
+  for d in 1 2; do
+    "$lmp" -in in.calibrate -var P "$p" -var normal "$normal" -var disks $d -log "log.calibrate.$d" -screen none
+  done
   /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" "$@"
-  "$lmp" -in in.restitution -var P "$p" -var speed "$speed" -log log.restitution -screen none
+  "$lmp" -in in.restitution -var P "$p" -var normal "$normal" -var speed "$speed" -log log.restitution -screen none
   grep "^restitution:" log.restitution
 }
