@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The README's main-job command: set up and build, then run the cyclic
-# compression of examples/jamming (200 lead disks of 19 SPH particles, two
-# cycles, about 3 minutes on 2 cores), its DEM twin examples/jamming-dem
+# compression of examples/jamming (200 lead disks of 37 SPH particles, two
+# cycles, about 10 minutes on 2 cores), its DEM twin examples/jamming-dem
 # (calibrated on the same SPH disks; seconds) and the elastic-disk example,
 # and write their figures as PNG files into out/. Safe to run again: a run whose
 # decks and lmp binary are unchanged and whose output is complete is not
 # repeated, only plotted.
 #   SPHGRAN_JAMMING_ARGS="-var N 100 -var P 19" bash tools/main.sh   (a smaller scene)
+#   SPHGRAN_JAMMING_ARGS="-var P 19 -var normal average" bash tools/main.sh   (the paper's contact normal)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SPHGRAN_BUILD:-$top/build}
@@ -40,7 +41,7 @@ stage_decks elastic-disk in.elastic-disk
 /usr/bin/python3 "$top/tools/plot_elastic_disk.py" energy.dat "$out/elastic-disk-energy.png"
 
 n=$(value_of N 200)
-p=$(value_of P 19)
+p=$(value_of P 37)
 sizes=$(value_of sizes mono)
 cd "$out/jamming"
 stage_decks jamming in.prepare in.jamming scene.include protocol.include
@@ -63,7 +64,7 @@ if unchanged "$stamp"; then
   echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
 else
   rm -f stamp dem-contacts.*.dump dem-disks.*.dump jamming-dem.dat
-  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal average)" --figure "$out/dem-calibration.png"
+  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal central)" --figure "$out/dem-calibration.png"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time|^onset"

@@ -5,6 +5,8 @@
 # follows a different path on another rank count) and, on the same rank
 # count, the same output file; 1 and 2 ranks give the same curves within
 # plotting accuracy (1% of each observable's range), for SPH and the DEM twin.
+# The paper's contact normal: with the default central one, disks of 7
+# particles are too small to jam (README, "The paper's contact normal").
 #   tools/reproduce_jamming.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -17,7 +19,7 @@ rm -rf "$work" && mkdir -p "$work/jamming" "$work/jamming-dem"
 runs=$work
 # shellcheck source=tools/jamming_stage.sh
 source "$top/tools/jamming_stage.sh"
-scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1)
+scene=(-var N 100 -var P 7 -var normal average -var cycles 1 -var speed 5 -var hold_transits 1)
 
 cd "$work/jamming"
 stage_decks jamming in.prepare in.jamming scene.include protocol.include

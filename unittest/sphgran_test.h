@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <regex>
@@ -85,6 +86,42 @@ class Lammps {
 
   LAMMPS_NS::LAMMPS *lmp;
 };
+
+// per-atom fields by atom ID, for comparing runs
+using State = std::vector<std::vector<double>>;
+
+inline State state_of(Lammps &lmp, const std::vector<Lammps::Field> &fields)
+{
+  State s;
+  for (auto f : fields) s.push_back(lmp.gather(f));
+  return s;
+}
+
+// largest difference of each field, relative to that field's largest magnitude
+inline double relative_difference(const State &a, const State &b)
+{
+  double worst = 0.0;
+  for (size_t f = 0; f < a.size(); f++) {
+    double scale = 0.0, diff = 0.0;
+    for (size_t i = 0; i < a[f].size(); i++) {
+      scale = std::max(scale, std::fabs(a[f][i]));
+      diff = std::max(diff, std::fabs(a[f][i] - b[f][i]));
+    }
+    if (scale > 0.0) worst = std::max(worst, diff / scale);
+  }
+  return worst;
+}
+
+// the root's state to every rank (the other ranks' fields are resized)
+inline void broadcast(State &s, int root)
+{
+  for (auto &field : s) {
+    int n = (int) field.size();
+    MPI_Bcast(&n, 1, MPI_INT, root, MPI_COMM_WORLD);
+    field.resize(n);
+    MPI_Bcast(field.data(), n, MPI_DOUBLE, root, MPI_COMM_WORLD);
+  }
+}
 
 // dp of a ring disk of N = 1 + 3K(K+1) particles and radius R
 inline double ring_spacing(int particles, double radius)

@@ -253,51 +253,45 @@ TEST(Wall, NormalImpactBalancesTheWallImpulse)
   ::testing::Test::RecordProperty("wall_restitution", as_text(-p1 / p0));
 }
 
-// Disks on two ranks collide exactly as on one.
+namespace {
+
+void one_rank_and_two_ranks_agree(std::vector<std::string> scene, const std::string &normal)
+{
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+  State serial(fields.size());
+  if (me == 0) {
+    Lammps lmp(MPI_COMM_SELF);
+    lmp.cmds(scene);
+    lmp.cmd("run 3000");
+    serial = state_of(lmp, fields);
+  }
+  broadcast(serial, 0);
+
+  scene.insert(scene.begin() + 4, "processors 2 1 1");
+  Lammps lmp(MPI_COMM_WORLD);
+  lmp.cmds(scene);
+  lmp.cmds({"fix touching all ave/time 1 1 1 f_contact[1] ave running", "run 3000"});
+  // the disks touch from about step 2000 on: the comparison covers contact
+  EXPECT_GT(lmp.equal("f_touching"), 0.0) << normal;
+  const double worst = relative_difference(serial, state_of(lmp, fields));
+  EXPECT_LT(worst, 1e-10) << normal;
+  ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference_" + normal, as_text(worst));
+}
+
+}    // namespace
+
+// Disks on two ranks collide exactly as on one, with either contact normal.
 TEST(Collision, OneRankAndTwoRanksAgree)
 {
   int me, nprocs;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
-  auto scene = two_disks(1.0, 0.3 * RADIUS);
-  std::vector<double> serial;
-  if (me == 0) {
-    Lammps lmp(MPI_COMM_SELF);
-    lmp.cmds(scene);
-    lmp.cmd("run 1500");
-    for (auto f : {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY}) {
-      const auto v = lmp.gather(f);
-      serial.insert(serial.end(), v.begin(), v.end());
-    }
-  }
-  int n = (int) serial.size();
-  MPI_Bcast(&n, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  serial.resize(n);
-  MPI_Bcast(serial.data(), n, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-
-  scene.insert(scene.begin() + 4, "processors 2 1 1");
-  Lammps lmp(MPI_COMM_WORLD);
-  lmp.cmds(scene);
-  lmp.cmd("run 1500");
-  EXPECT_GT(lmp.equal("f_contact[1]") + 0.0, -1.0);
-  std::vector<double> parallel;
-  for (auto f : {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY}) {
-    const auto v = lmp.gather(f);
-    parallel.insert(parallel.end(), v.begin(), v.end());
-  }
-  const size_t natoms = parallel.size() / 4;
-  double worst = 0.0;
-  for (size_t f = 0; f < 4; f++) {
-    double scale = 0.0, diff = 0.0;
-    for (size_t i = f * natoms; i < (f + 1) * natoms; i++) {
-      scale = std::max(scale, std::fabs(serial[i]));
-      diff = std::max(diff, std::fabs(serial[i] - parallel[i]));
-    }
-    worst = std::max(worst, diff / scale);
-  }
-  EXPECT_LT(worst, 1e-10);
-  ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference", as_text(worst));
+  for (const char *normal : {"average", "central"})
+    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, std::string("normal ") + normal),
+                                 normal);
 }
 
 // The cyclic waveform drives a wall through a variable and continues across

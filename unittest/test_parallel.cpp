@@ -23,40 +23,12 @@ std::vector<std::string> three_disks()
   return scene;
 }
 
-using State = std::vector<std::vector<double>>;
-
+// every field the SPH state has
 State state_of(Lammps &lmp)
 {
-  State s;
-  for (auto f : {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY, Lammps::RHO, Lammps::ESPH,
-                 Lammps::SXX, Lammps::SYY, Lammps::SXY})
-    s.push_back(lmp.gather(f));
-  return s;
-}
-
-// largest difference of each field, relative to that field's largest magnitude
-double relative_difference(const State &a, const State &b)
-{
-  double worst = 0.0;
-  for (size_t f = 0; f < a.size(); f++) {
-    double scale = 0.0, diff = 0.0;
-    for (size_t i = 0; i < a[f].size(); i++) {
-      scale = std::max(scale, std::fabs(a[f][i]));
-      diff = std::max(diff, std::fabs(a[f][i] - b[f][i]));
-    }
-    if (scale > 0.0) worst = std::max(worst, diff / scale);
-  }
-  return worst;
-}
-
-void broadcast(State &s, int root)
-{
-  for (auto &field : s) {
-    int n = (int) field.size();
-    MPI_Bcast(&n, 1, MPI_INT, root, MPI_COMM_WORLD);
-    field.resize(n);
-    MPI_Bcast(field.data(), n, MPI_DOUBLE, root, MPI_COMM_WORLD);
-  }
+  return state_of(lmp,
+                  {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY, Lammps::RHO, Lammps::ESPH,
+                   Lammps::SXX, Lammps::SYY, Lammps::SXY});
 }
 
 }    // namespace
