@@ -110,8 +110,9 @@ inline bool contact_normal(bool i_boundary, bool j_boundary, const Vec2 &n_i, co
 // Reading beyond the paper (fix sphgran/contact normal central): the pair
 // pushes along the line of the particle centres. Each pair force is then
 // central, so the contact conserves angular momentum exactly, and the
-// penetration (d_i + d_j)/2 - |r_ij| depends on the distance alone, so its
-// elastic part derives from a potential: sliding rims cannot gain energy.
+// penetration (d_i + d_j)/2 - |r_ij| and the weight W(|r_ij|) depend on the
+// distance alone (at given particle volumes), so its elastic part derives
+// from a potential: sliding rims cannot gain energy.
 // The mirror image behind a planar wall is this case, whichever normal is
 // chosen. Returns false for coincident particles.
 inline bool central_normal(const Vec2 &r_ij, Vec2 &n_av)
