@@ -260,21 +260,32 @@ void one_rank_and_two_ranks_agree(std::vector<std::string> scene, const std::str
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
-  State serial(fields.size());
+  // running means of the touching pairs and of the couple of the contact
+  // forces, summed over the ranks
+  scene.insert(scene.end(),
+               {"fix touching all ave/time 1 1 1 f_contact[1] ave running",
+                "fix couple all ave/time 1 1 1 f_contact[4] ave running"});
+  State serial(fields.size() + 1);
   if (me == 0) {
     Lammps lmp(MPI_COMM_SELF);
     lmp.cmds(scene);
     lmp.cmd("run 3000");
     serial = state_of(lmp, fields);
+    serial.push_back({lmp.equal("f_touching"), lmp.equal("f_couple")});
   }
   broadcast(serial, 0);
 
   scene.insert(scene.begin() + 4, "processors 2 1 1");
   Lammps lmp(MPI_COMM_WORLD);
   lmp.cmds(scene);
-  lmp.cmds({"fix touching all ave/time 1 1 1 f_contact[1] ave running", "run 3000"});
+  lmp.cmd("run 3000");
   // the disks touch from about step 2000 on: the comparison covers contact
-  EXPECT_GT(lmp.equal("f_touching"), 0.0) << normal;
+  const std::vector<double> contact = serial.back();
+  serial.pop_back();
+  EXPECT_GT(contact[0], 0.0) << normal;
+  EXPECT_EQ(lmp.equal("f_touching"), contact[0]) << normal;
+  EXPECT_NEAR(lmp.equal("f_couple"), contact[1], 1e-9 * std::fabs(contact[1]) + 1e-15) << normal;
+  ::testing::Test::RecordProperty("mean_contact_couple_" + normal, as_text(contact[1]));
   const double worst = relative_difference(serial, state_of(lmp, fields));
   EXPECT_LT(worst, 1e-10) << normal;
   ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference_" + normal, as_text(worst));
