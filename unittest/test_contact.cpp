@@ -296,8 +296,7 @@ void one_rank_and_two_ranks_agree(std::vector<std::string> scene, const std::str
 // Disks on two ranks collide exactly as on one, with either contact normal.
 TEST(Collision, OneRankAndTwoRanksAgree)
 {
-  int me, nprocs;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
   for (const char *normal : {"average", "central"})
