@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The README's main-job command: set up and build, then run the cyclic
 # compression of examples/jamming (200 lead disks of 37 SPH particles, two
-# cycles, about 10 minutes on 2 cores), its DEM twin examples/jamming-dem
+# cycles, about 8 minutes on 2 cores), its DEM twin examples/jamming-dem
 # (calibrated on the same SPH disks; seconds) and the elastic-disk example,
 # and write their figures as PNG files into out/. Safe to run again: a run whose
 # decks and lmp binary are unchanged and whose output is complete is not
 # repeated, only plotted.
-#   SPHGRAN_JAMMING_ARGS="-var N 100 -var P 19" bash tools/main.sh   (a smaller scene)
+#   SPHGRAN_JAMMING_ARGS="-var N 100" bash tools/main.sh   (a smaller scene)
 #   SPHGRAN_JAMMING_ARGS="-var P 19 -var normal average" bash tools/main.sh   (the paper's contact normal)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
