@@ -201,7 +201,7 @@ TEST(Collision, ObliqueConservesLinearMomentumAndDeflectsAtFineResolution)
   for (int particles : {61, 127}) {
     const Oblique o = oblique_collision(particles, "average");
     // the couple of the pair forces (f_contact[4]) is what changes the
-    // angular momentum; the rest, 2-3% of it, is the couples of the SPH
+    // angular momentum; the rest, 2-3% of L, is the couples of the SPH
     // stress of the disks
     EXPECT_GT(std::fabs(o.contact_angular_impulse), 0.2) << particles;
     EXPECT_NEAR(o.angular_momentum_change, o.contact_angular_impulse, 0.05) << particles;
