@@ -19,7 +19,7 @@ rm -rf "$work" && mkdir -p "$work/jamming" "$work/jamming-dem"
 runs=$work
 # shellcheck source=tools/jamming_stage.sh
 source "$top/tools/jamming_stage.sh"
-scene=(-var N 100 -var P 7 -var normal average -var cycles 1 -var speed 5 -var hold_transits 1)
+scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1)
 
 cd "$work/jamming"
 stage_decks jamming in.prepare in.jamming scene.include protocol.include
@@ -36,7 +36,7 @@ done
 
 cd "$work/jamming-dem"
 stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-calibrate_twin "$lmp" 7 5 average > /dev/null
+calibrate_twin "$lmp" 7 5 colour > /dev/null
 for run in a b; do
   "$lmp" -in in.jamming-dem "${scene[@]}" -log none -screen none && mv jamming-dem.dat "dem.1.$run.dat"
 done

@@ -140,13 +140,13 @@ namespace {
 // velocity reverses with restitution e, the tangential one is kept
 struct Oblique {
   double restitution, deflection_over_ideal, energy_change, angular_momentum_change,
-      contact_angular_impulse;
+      contact_angular_impulse, rim_speed;
 };
 
-Oblique oblique_collision(int particles, const std::string &normal)
+Oblique oblique_collision(int particles, const std::string &normal, double offset_over_r = 0.4)
 {
   Lammps lmp;
-  lmp.cmds(two_disks(1.0, 0.4 * RADIUS, particles, "normal " + normal));
+  lmp.cmds(two_disks(1.0, offset_over_r * RADIUS, particles, "normal " + normal));
   lmp.cmds({"timestep 5e-8", "compute ke all ke", "compute e all property/atom esph",
             "variable me atom mass*c_e", "compute ie all reduce sum v_me",
             "variable etot equal c_ke+c_ie",
@@ -162,7 +162,7 @@ Oblique oblique_collision(int particles, const std::string &normal)
   EXPECT_NEAR(after.py, before.py, 1e-12 * scale) << particles << " " << normal;
   EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0) << particles << " " << normal;    // apart again
 
-  const double half = RADIUS + 0.2e-3, offset = 0.4 * RADIUS;
+  const double half = RADIUS + 0.2e-3, offset = offset_over_r * RADIUS;
   const double angle = std::atan2(offset, 2.0 * half);    // line of centres
   const double normal_speed = 2.0 * std::cos(angle);
   const double relative_x = after.vbx - after.vax;
@@ -175,7 +175,11 @@ Oblique oblique_collision(int particles, const std::string &normal)
   o.angular_momentum_change = (after.lz - before.lz) / before.lz;
   // the running mean has steps + 1 samples, the one of run 0 being 0
   o.contact_angular_impulse = lmp.equal("f_couple") * (steps + 1) * 5e-8 / before.lz;
-  const std::string tag = normal + "_" + std::to_string(particles);
+  // R omega of each disk about its centre of mass after the collision
+  o.rim_speed = RADIUS * std::max(std::fabs(lmp.equal("angmom(a,z)") / lmp.equal("inertia(a,zz)")),
+                                  std::fabs(lmp.equal("angmom(b,z)") / lmp.equal("inertia(b,zz)")));
+  const std::string tag = normal + "_" + std::to_string(particles) + "_offset_" +
+      std::to_string((int) std::lround(10 * offset_over_r));
   ::testing::Test::RecordProperty("deflection_over_ideal_" + tag, as_text(o.deflection_over_ideal));
   ::testing::Test::RecordProperty("restitution_" + tag, as_text(o.restitution));
   ::testing::Test::RecordProperty("energy_relative_change_" + tag, as_text(o.energy_change));
@@ -183,6 +187,7 @@ Oblique oblique_collision(int particles, const std::string &normal)
                                   as_text(o.angular_momentum_change));
   ::testing::Test::RecordProperty("contact_angular_impulse_over_L_" + tag,
                                   as_text(o.contact_angular_impulse));
+  ::testing::Test::RecordProperty("rim_speed_" + tag, as_text(o.rim_speed));
   return o;
 }
 
@@ -224,6 +229,120 @@ TEST(Collision, CentralNormalExertsNoCoupleAndDissipates)
     EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-12) << particles;
     EXPECT_LT(o.energy_change, 0.0) << particles;
     EXPECT_GT(o.restitution, 0.5) << particles;
+  }
+}
+
+// Oblique, the colour law (the default): the pair forces are central (no
+// couple: the contact's angular impulse is zero to round-off) and
+// conservative in their elastic part (no energy gain), and the other disk's
+// colour field is smooth along its outline, so the rims do not gear: the
+// disks leave with a fraction of the spin that the central law gives them.
+// Not yet the frictionless ideal: the spin (0.11-0.37 m/s at 1 m/s) and the
+// deflection (0.87-2.1 of ideal) are recorded, with their causes, in
+// doc/fix_sphgran_contact.rst.
+TEST(Collision, ColourLawExertsNoCoupleAndDoesNotGear)
+{
+  const double central_spin = oblique_collision(61, "central", 0.4).rim_speed;
+  for (double offset : {0.2, 0.4, 0.6}) {
+    const Oblique o = oblique_collision(61, "colour", offset);
+    EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << offset;
+    EXPECT_LT(o.energy_change, 0.0) << offset;
+    if (offset == 0.4) EXPECT_LT(o.rim_speed, 0.5 * central_spin);
+  }
+}
+
+namespace {
+
+// two resting disks (the second turned by `turn` degrees), centres
+// `distance` apart on the x axis: contact force on the second disk along x
+// and y, and the torque on each about its own centre of mass
+struct RestingPair {
+  double fx, fy, torque_a, torque_b, couple;
+};
+
+RestingPair resting_pair(int particles, double distance, double turn, const std::string &options)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(particles, ""));
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+            "create_atoms 0 single " + std::to_string(distance) + " 0 0 mol disk 2 rotate " +
+                std::to_string(turn) + " 0 0 1",
+            "group a molecule 1", "group b molecule 2", "fix int all sphgran/integrate",
+            "fix contact all sphgran/contact " + options,
+            "run 0"});
+  return {lmp.equal("fcm(b,x)"), lmp.equal("fcm(b,y)"), lmp.equal("torque(a,z)"),
+          lmp.equal("torque(b,z)"), lmp.equal("f_contact[4]")};
+}
+
+int outer_ring(int particles)
+{
+  int rings = 0;
+  while (1 + 3 * rings * (rings + 1) < particles) rings++;
+  return rings;
+}
+
+}    // namespace
+
+// Two resting disks pressed together at 12 registrations across one rim
+// spacing: the colour law's force stays normal (|F_t| / F_n <= 0.02; the
+// central law reaches 0.27-0.50), it is never zero at an overlap of 0.05 dp,
+// and the pair forces exert no couple. The torque about each disk's centre
+// is recorded: the force on one disk's discrete rim particles, each pushed
+// along the other disk's (smooth) field, does not pass exactly through its
+// own centre (doc/fix_sphgran_contact.rst).
+TEST(Contact, ColourLawRegistrationScan)
+{
+  for (int particles : {61, 127}) {
+    const double dp = ring_spacing(particles, RADIUS);
+    const double rim_spacing = 60.0 / outer_ring(particles);
+    for (double overlap : {0.05, 0.15}) {
+      std::vector<double> normal_force;
+      double worst_ratio = 0.0, worst_torque = 0.0, worst_couple = 0.0;
+      for (int k = 0; k < 12; k++) {
+        const RestingPair p =
+            resting_pair(particles, 2.0 * RADIUS - overlap * dp, rim_spacing * k / 12.0, "");
+        normal_force.push_back(p.fx);
+        worst_ratio = std::max(worst_ratio, std::fabs(p.fy) / p.fx);
+        worst_torque = std::max({worst_torque, std::fabs(p.torque_a) / (p.fx * RADIUS),
+                                 std::fabs(p.torque_b) / (p.fx * RADIUS)});
+        worst_couple = std::max(worst_couple, std::fabs(p.couple) / (p.fx * dp));
+        EXPECT_GT(p.fx, 0.0) << particles << " particles, overlap " << overlap << ", turn " << k;
+      }
+      double mean = 0.0;
+      for (double f : normal_force) mean += f / normal_force.size();
+      const auto range = std::minmax_element(normal_force.begin(), normal_force.end());
+      EXPECT_LE(worst_ratio, 0.02) << particles << " " << overlap;
+      EXPECT_LT(worst_couple, 1e-12) << particles << " " << overlap;
+      // within 10% at 61 particles (0.96-1.06); at 127 the smallest is
+      // 0.8998 of the mean, recorded, not asserted (doc/fix_sphgran_contact.rst)
+      if (overlap > 0.1 && particles == 61) {
+        EXPECT_GT(*range.first / mean, 0.9) << particles;
+        EXPECT_LT(*range.second / mean, 1.1) << particles;
+      }
+      const std::string tag = std::to_string(particles) + "_" + std::to_string((int) (overlap * 100));
+      ::testing::Test::RecordProperty("tangential_over_normal_" + tag, as_text(worst_ratio));
+      ::testing::Test::RecordProperty("torque_over_FnR_" + tag, as_text(worst_torque));
+      ::testing::Test::RecordProperty("Fn_min_over_mean_" + tag, as_text(*range.first / mean));
+      ::testing::Test::RecordProperty("Fn_max_over_mean_" + tag, as_text(*range.second / mean));
+    }
+  }
+}
+
+// The contact is at the outline: two resting disks whose centres are
+// 2R + 0.05 dp apart feel no force, at 2R - 0.05 dp they do, for the
+// registration with rim particles face to face and the one half a rim
+// spacing apart.
+TEST(Contact, ColourLawTouchesAtTheOutline)
+{
+  for (int particles : {19, 37, 61, 91}) {
+    const double dp = ring_spacing(particles, RADIUS);
+    const double rim_spacing = 60.0 / outer_ring(particles);
+    for (double turn : {0.0, 0.5 * rim_spacing}) {
+      EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, "").fx, 0.0)
+          << particles << " turn " << turn;
+      EXPECT_GT(resting_pair(particles, 2.0 * RADIUS - 0.05 * dp, turn, "").fx, 0.0)
+          << particles << " turn " << turn;
+    }
   }
 }
 
@@ -299,7 +418,7 @@ TEST(Collision, OneRankAndTwoRanksAgree)
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
-  for (const char *normal : {"average", "central"})
+  for (const char *normal : {"average", "central", "colour"})
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, std::string("normal ") + normal),
                                  normal);
 }

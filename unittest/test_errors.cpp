@@ -124,7 +124,7 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "fix c all sphgran/contact frobnicate 1", "Unknown fix sphgran/contact keyword");
   expect_error(scene, "fix c all sphgran/contact interior maybe", "Expected boolean parameter");
   expect_error(scene, "fix c all sphgran/contact normal radial",
-               "normal must be 'average' \\(Eq. 41\\) or 'central'");
+               "normal must be 'colour'.*'average' \\(Eq. 41\\) or 'central'");
   expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
   expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
   expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");

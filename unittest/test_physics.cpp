@@ -320,6 +320,38 @@ TEST(ContactLaw, CentralNormalFollowsTheLineOfCentres)
   EXPECT_FALSE(central_normal({0.0, 0.0}, n));    // coincident: no direction
 }
 
+// The half-plane colour of a flat rigid body (the wall of the colour law):
+// half the kernel's unit integral at its edge, nothing beyond the support,
+// W integrated across the line through the centre is 15 / (7 pi) (by hand:
+// 2 (15 / 7 pi) (11/24 + 1/24)), and colour falls at the rate line_density.
+TEST(ContactLaw, HalfPlaneColourOfAFlatBody)
+{
+  const auto &half_plane = SPHGRAN::HalfPlaneColour2D::instance();
+  EXPECT_NEAR(half_plane.colour(0.0), 0.5, 1e-9);
+  EXPECT_EQ(half_plane.colour(2.0), 0.0);
+  EXPECT_EQ(half_plane.line_density(2.5), 0.0);
+  EXPECT_NEAR(half_plane.line_density(0.0), 15.0 / (7.0 * M_PI), 1e-9);
+  for (double q : {0.1, 1.0 / 3.0, 0.7, 1.2, 1.8}) {
+    const double step = 1e-4;
+    const double slope = (half_plane.colour(q - step) - half_plane.colour(q + step)) / (2 * step);
+    EXPECT_NEAR(slope, half_plane.line_density(q), 1e-6) << q;
+  }
+}
+
+// The colour law's penetration and force coefficient (sphgran_contact.h):
+// zero at the reference colour, the field's excess over its slope inside;
+// c = share A V W(d0) t / s.
+TEST(ContactLaw, ColourPenetrationAndCoefficient)
+{
+  const SPHGRAN::ColourReference ref = {0.24, 400.0};
+  EXPECT_EQ(SPHGRAN::colour_penetration(0.24, ref), 0.0);
+  EXPECT_NEAR(SPHGRAN::colour_penetration(0.28, ref), 1e-4, 1e-16);
+  EXPECT_LT(SPHGRAN::colour_penetration(0.2, ref), 0.0);
+  // traction 2e8 Pa, A = 6e-4 m, V = 4e-7 m^2, W(d0) = 2.5e5 1/m^2, half of it
+  EXPECT_NEAR(SPHGRAN::colour_force_coefficient(2e8, 6e-4, 4e-7, 2.5e5, 0.5, ref),
+              0.5 * 2e8 * 6e-4 * 4e-7 * 2.5e5 / 400.0, 1e-9);
+}
+
 TEST(ContactLaw, PenetrationAndRepulsiveTraction)
 {
   const Vec2 n = {1, 0};

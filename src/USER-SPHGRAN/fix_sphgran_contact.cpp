@@ -11,6 +11,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "math_const.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
@@ -29,6 +30,7 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using namespace SPHGRAN;
+using MathConst::MY_PI;
 
 namespace {
 enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
@@ -38,8 +40,8 @@ enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)), interior(1),
-    central(0), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr),
-    list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1)
+    law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
+    stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), comm_mode(0)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -52,7 +54,8 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
   virial_global_flag = virial_peratom_flag = 1;
   thermo_virial = 1;
-  comm_forward = NBOUNDARY;
+  restart_global = 1;
+  comm_forward = std::max((int) NBOUNDARY, 2 * NSLOT);
 
   int iarg = 3;
   while (iarg < narg) {
@@ -63,12 +66,18 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       continue;
     }
     if (strcmp(arg[iarg], "normal") == 0) {
-      if (strcmp(arg[iarg + 1], "average") && strcmp(arg[iarg + 1], "central"))
+      if (strcmp(arg[iarg + 1], "colour") == 0)
+        law = COLOUR;
+      else if (strcmp(arg[iarg + 1], "average") == 0)
+        law = AVERAGE;
+      else if (strcmp(arg[iarg + 1], "central") == 0)
+        law = CENTRAL;
+      else
         error->all(FLERR,
-                   "Fix sphgran/contact: normal must be 'average' (Eq. 41) or 'central' (along "
+                   "Fix sphgran/contact: normal must be 'colour' (the gradient of the other "
+                   "disk's colour field, the default), 'average' (Eq. 41) or 'central' (along "
                    "the line of the particle centres), not {}",
                    arg[iarg + 1]);
-      central = strcmp(arg[iarg + 1], "central") == 0;
       iarg += 2;
       continue;
     }
@@ -109,6 +118,7 @@ FixSPHGranContact::~FixSPHGranContact()
 {
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(boundary);
+  memory->destroy(slots);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -133,13 +143,17 @@ void FixSPHGranContact::init()
   double cut = 0.0;
   for (int a = 1; a < ntp1; a++)
     for (int b = 1; b < ntp1; b++) {
-      const double d = contact_distance(pair->particle_spacing(a), pair->particle_spacing(b));
+      const double d = law == COLOUR ? pair->kernel(a, b).support()
+                                     : contact_distance(pair->particle_spacing(a),
+                                                        pair->particle_spacing(b));
       detection_sq[a * ntp1 + b] = d * d;
       cut = std::max(cut, d);
     }
   // forces go to owned atoms only (post_force comes after the reverse
-  // communication of forces), so every rank sees each pair it owns a side of
-  auto req = neighbor->add_request(this, NeighConst::REQ_NEWTON_OFF);
+  // communication of forces), so every rank sees each pair it owns a side
+  // of; the colour law sums over all of a particle's foreign neighbours
+  auto req = neighbor->add_request(this, law == COLOUR ? NeighConst::REQ_FULL
+                                                       : NeighConst::REQ_NEWTON_OFF);
   req->set_cutoff(cut);
   detect_now = 1;
 }
@@ -194,7 +208,21 @@ void FixSPHGranContact::post_force(int vflag)
   if (detect_now || update->ntimestep % every == 0) detect_boundary();
   detect_now = 0;
   update_normals();
-  comm->forward_comm(this);
+  if (law == COLOUR)
+    post_force_colour();
+  else
+    post_force_normal();
+}
+
+/* ----------------------------------------------------------------------
+   Eq. 40-43 between particle pairs of different disks, along Eq. 41's
+   normal or the line of the centres
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::post_force_normal()
+{
+  comm_mode = 0;
+  comm->forward_comm(this, NBOUNDARY);
 
   double **x = atom->x, **f = atom->f, **vest = atom->vest;
   const tagint *molecule = atom->molecule, *tag = atom->tag;
@@ -234,7 +262,7 @@ void FixSPHGranContact::post_force(int vflag)
 
       Vec2 n_av;
       const Vec2 n_j = {boundary[j][NORMAL_X], boundary[j][NORMAL_Y]};
-      if (central ? !central_normal(r_ij, n_av)
+      if (law == CENTRAL ? !central_normal(r_ij, n_av)
                   : !contact_normal(i_boundary, j_boundary, n_i, n_j, r_ij, cos_critical, n_av))
         continue;
       const double depth = penetration(d_i, d_j, r_ij, n_av);
@@ -282,6 +310,253 @@ void FixSPHGranContact::post_force(int vflag)
   stats[1] = nboundary;
   stats[2] = deepest;
   stats[3] = couple;
+}
+
+/* ----------------------------------------------------------------------
+   the pairs of the full list between particles of different disks; the
+   list holds all pairs within the kernel support plus the skin
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::build_foreign_pairs()
+{
+  const tagint *molecule = atom->molecule;
+  const int inum = list->inum;
+  foreign_first.assign(inum + 1, 0);
+  foreign_j.clear();
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    foreign_first[ii] = (int) foreign_j.size();
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] != molecule[i]) foreign_j.push_back(j);
+    }
+  }
+  foreign_first[inum] = (int) foreign_j.size();
+}
+
+/* ----------------------------------------------------------------------
+   each disk's colour and its radial slope at d0/2 outside its outline
+   (radius R = sqrt(sum V / pi)), averaged over NSAMPLE directions; computed
+   for disks that have none yet (a restart file brings them), from the
+   positions at that time
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::reference_colours()
+{
+  constexpr int NSAMPLE = 180;
+  tagint local_max = 0, ndisks = 0;
+  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
+  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if ((tagint) reference_colour.size() < ndisks + 1) {
+    reference_colour.resize(ndisks + 1, 0.0);
+    reference_slope.resize(ndisks + 1, 0.0);
+  }
+  int local_missing = 0, missing = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (reference_slope[atom->molecule[i]] <= 0.0) local_missing = 1;
+  MPI_Allreduce(&local_missing, &missing, 1, MPI_INT, MPI_MAX, world);
+  if (!missing) return;
+
+  const std::vector<double> centres = disk_centres();
+  std::vector<double> local(2 * (ndisks + 1), 0.0), sums(2 * (ndisks + 1), 0.0);
+  for (int i = 0; i < atom->nlocal; i++) local[2 * atom->molecule[i]] += pair->volume(i);
+  MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+  std::vector<double> sample_radius(ndisks + 1, 0.0);
+  for (tagint d = 1; d <= ndisks; d++) sample_radius[d] = std::sqrt(sums[2 * d] / MY_PI);
+
+  std::fill(local.begin(), local.end(), 0.0);
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const tagint disk = atom->molecule[i];
+    if (reference_slope[disk] > 0.0) continue;
+    const CubicSpline2D &kernel = pair->kernel(atom->type[i], atom->type[i]);
+    const double radius = sample_radius[disk] + 0.5 * pair->particle_spacing(atom->type[i]);
+    double unwrapped[3];
+    domain->unmap(x[i], atom->image[i], unwrapped);
+    for (int s = 0; s < NSAMPLE; s++) {
+      const double angle = 2.0 * MY_PI * s / NSAMPLE;
+      const Vec2 direction = {std::cos(angle), std::sin(angle)};
+      const Vec2 offset = {centres[3 * disk] + radius * direction.x - unwrapped[0],
+                           centres[3 * disk + 1] + radius * direction.y - unwrapped[1]};
+      const double r = std::sqrt(dot(offset, offset));
+      if (r >= kernel.support() || r <= 0.0) continue;
+      local[2 * disk] += pair->volume(i) * kernel.value(r);
+      local[2 * disk + 1] -= pair->volume(i) * kernel.derivative(r) * dot(direction, offset) / r;
+    }
+  }
+  MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (tagint d = 1; d <= ndisks; d++)
+    if (reference_slope[d] <= 0.0 && sums[2 * d + 1] > 0.0) {
+      reference_colour[d] = sums[2 * d] / NSAMPLE;
+      reference_slope[d] = sums[2 * d + 1] / NSAMPLE;
+    }
+}
+
+/* ----------------------------------------------------------------------
+   the colour contact law (sphgran_contact.h): pass 1 sums each owned
+   particle's colour from every foreign disk it meets and turns it into a
+   force coefficient; the coefficients go to the ghosts; pass 2 applies the
+   central pair forces to owned particles (each rank holds the full list of
+   its owned particles, so a pair across ranks is evaluated on both with the
+   same numbers: equal and opposite to the bit)
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::post_force_colour()
+{
+  if (neighbor->ago == 0 || (int) foreign_first.size() != list->inum + 1) build_foreign_pairs();
+  if (update->setupflag) reference_colours();
+
+  double **x = atom->x, **f = atom->f, **vest = atom->vest;
+  const tagint *molecule = atom->molecule, *tag = atom->tag;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+
+  double deepest = 0.0, nboundary = 0.0;
+  for (int i = 0; i < nlocal; i++) nboundary += boundary[i][FLAG];
+
+  // pass 1: per owned particle and foreign disk, colour, its rate and the
+  // nearest particle (whose material enters Eq. 36)
+  struct Met {
+    tagint disk;
+    double colour, rate, nearest_sq;
+    int nearest;
+  };
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    constexpr int MAXMET = 16;    // a particle of a 7-particle disk meets up to 6
+    Met met[MAXMET];
+    int nmet = 0;
+    const int itype = type[i];
+    for (int p = foreign_first[ii]; p < foreign_first[ii + 1]; p++) {
+      const int j = foreign_j[p];
+      const int jtype = type[j];
+      const Vec2 r_ji = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
+      const double rsq = dot(r_ji, r_ji);
+      if (rsq >= detection_sq[itype * ntp1 + jtype]) continue;
+      int k = 0;
+      while (k < nmet && met[k].disk != molecule[j]) k++;
+      if (k == nmet) {
+        if (nmet == MAXMET)
+          error->one(FLERR,
+                     "Fix sphgran/contact: atom {} is within the kernel support of more than {} "
+                     "other disks; disks that small cannot be resolved (use more particles per "
+                     "disk)",
+                     tag[i], MAXMET);
+        met[nmet++] = {molecule[j], 0.0, 0.0, rsq, j};
+      }
+      double w, dw_over_r;
+      pair->kernel(itype, jtype).evaluate(std::sqrt(rsq), w, dw_over_r);
+      const Vec2 v_ij = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1]};
+      met[k].colour += pair->volume(j) * w;
+      met[k].rate += pair->volume(j) * dw_over_r * dot(r_ji, v_ij);
+      if (rsq < met[k].nearest_sq) {
+        met[k].nearest_sq = rsq;
+        met[k].nearest = j;
+      }
+    }
+    for (int k = 0; k < NSLOT; k++) slots[i][2 * k] = slots[i][2 * k + 1] = 0.0;
+    const Material &mat_i = pair->material(itype);
+    const double d_i = pair->particle_spacing(itype);
+    int nactive = 0;
+    for (int k = 0; k < nmet; k++) {
+      const ColourReference ref = {reference_colour[met[k].disk], reference_slope[met[k].disk]};
+      const double depth = colour_penetration(met[k].colour, ref);
+      if (depth <= 0.0) continue;
+      const int j = met[k].nearest;
+      const double d_j = pair->particle_spacing(type[j]);
+      const PenaltyParameters penalty = penalty_parameters(
+          pair->density(i), pair->sound_speed(i), mat_i.E, pair->density(j), pair->sound_speed(j),
+          pair->material(type[j]).E, 0.5 * (d_i + d_j));
+      const double traction = contact_traction(depth, met[k].rate / ref.slope, penalty);
+      deepest = std::max(deepest, depth / d_i);
+      if (traction <= 0.0) continue;
+      if (nactive == NSLOT)
+        error->one(FLERR,
+                   "Fix sphgran/contact: atom {} penetrates more than {} other disks at once; "
+                   "the disks overlap far beyond contact (check the packing and the time step)",
+                   tag[i], NSLOT);
+      slots[i][2 * nactive] = (double) met[k].disk;
+      slots[i][2 * nactive++ + 1] =
+          colour_force_coefficient(traction, area_factor * d_i, pair->volume(i),
+                                   pair->kernel(itype, itype).value(d_i), 0.5, ref);
+    }
+  }
+  comm_mode = 1;
+  comm->forward_comm(this, 2 * NSLOT);
+
+  // pass 2: the central pair forces on owned particles
+  auto coefficient = [this](int atom_index, tagint disk) {
+    const double *s = slots[atom_index];
+    for (int k = 0; k < NSLOT; k++)
+      if (s[2 * k] == (double) disk) return s[2 * k + 1];
+    return 0.0;
+  };
+  contacts.clear();
+  double ncontacts = 0.0, couple = 0.0;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    for (int p = foreign_first[ii]; p < foreign_first[ii + 1]; p++) {
+      const int j = foreign_j[p];
+      const double c_i = coefficient(i, molecule[j]), c_j = coefficient(j, molecule[i]);
+      if (c_i == 0.0 && c_j == 0.0) continue;
+      const int jtype = type[j];
+      const Vec2 r_ji = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
+      const double rsq = dot(r_ji, r_ji);
+      if (rsq >= detection_sq[itype * ntp1 + jtype]) continue;
+      double w, dw_over_r;
+      pair->kernel(itype, jtype).evaluate(std::sqrt(rsq), w, dw_over_r);
+      const double scale = -(c_i * pair->volume(j) + c_j * pair->volume(i)) * dw_over_r;
+      const double fx = scale * r_ji.x, fy = scale * r_ji.y;    // on i, along x_i - x_j
+      f[i][0] += fx;
+      f[i][1] += fy;
+      if (evflag) {
+        // each pair is visited from both sides: half of x_i - x_j times the force on i
+        double v[6] = {r_ji.x * fx, r_ji.y * fy, 0.0, r_ji.x * fy, 0.0, 0.0};
+        int owned[1] = {i};
+        v_tally(1, owned, 2.0, v);
+      }
+      if (tag[i] < tag[j]) {
+        // force on disk_j from disk_i
+        contacts.push_back(
+            {molecule[i], molecule[j], -fx, -fy, x[i][0] - 0.5 * r_ji.x, x[i][1] - 0.5 * r_ji.y});
+        ncontacts += 1.0;
+        couple += r_ji.x * fy - r_ji.y * fx;    // (x_i - x_j) x f_i
+      }
+    }
+  }
+  stats[0] = ncontacts;
+  stats[1] = nboundary;
+  stats[2] = deepest;
+  stats[3] = couple;
+}
+
+/* ----------------------------------------------------------------------
+   the disks' reference colours continue a run from a restart file
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const int n = (int) reference_colour.size();
+  const int size = (1 + 2 * n) * (int) sizeof(double);
+  fwrite(&size, sizeof(int), 1, fp);
+  const double count = n;
+  fwrite(&count, sizeof(double), 1, fp);
+  fwrite(reference_colour.data(), sizeof(double), n, fp);
+  fwrite(reference_slope.data(), sizeof(double), n, fp);
+}
+
+void FixSPHGranContact::restart(char *buf)
+{
+  const auto *values = (const double *) buf;
+  const int n = (int) values[0];
+  reference_colour.assign(values + 1, values + 1 + n);
+  reference_slope.assign(values + 1 + n, values + 1 + 2 * n);
 }
 
 /* ----------------------------------------------------------------------
@@ -368,16 +643,26 @@ int FixSPHGranContact::pack_forward_comm(int n, int *list_, double *buf, int /*p
                                          int * /*pbc*/)
 {
   int m = 0;
-  for (int k = 0; k < n; k++)
-    for (int c = 0; c < NBOUNDARY; c++) buf[m++] = boundary[list_[k]][c];
+  if (comm_mode == 0) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < NBOUNDARY; c++) buf[m++] = boundary[list_[k]][c];
+  } else {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 2 * NSLOT; c++) buf[m++] = slots[list_[k]][c];
+  }
   return m;
 }
 
 void FixSPHGranContact::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = buf[m++];
+  if (comm_mode == 0) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = buf[m++];
+  } else {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < 2 * NSLOT; c++) slots[i][c] = buf[m++];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -387,6 +672,7 @@ void FixSPHGranContact::unpack_forward_comm(int n, int first, double *buf)
 void FixSPHGranContact::grow_arrays(int nmax)
 {
   memory->grow(boundary, nmax, NBOUNDARY, "sphgran/contact:boundary");
+  memory->grow(slots, nmax, 2 * NSLOT, "sphgran/contact:slots");
   array_atom = boundary;
 }
 
@@ -409,6 +695,7 @@ int FixSPHGranContact::unpack_exchange(int nlocal, double *buf)
 
 double FixSPHGranContact::memory_usage()
 {
-  return (double) atom->nmax * NBOUNDARY * sizeof(double) +
+  return (double) atom->nmax * (NBOUNDARY + 2 * NSLOT) * sizeof(double) +
+      (double) (foreign_first.capacity() + foreign_j.capacity()) * sizeof(int) +
       (double) contacts.capacity() * sizeof(ParticleContact);
 }

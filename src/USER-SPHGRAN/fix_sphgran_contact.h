@@ -25,6 +25,8 @@ class FixSPHGranContact : public Fix {
   ~FixSPHGranContact() override;
 
   int setmask() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
   void init() override;
   void init_list(int, class NeighList *) override;
   void setup(int) override;
@@ -62,7 +64,8 @@ class FixSPHGranContact : public Fix {
   double threshold;        // colour below this marks a boundary particle
   double cos_critical;     // cos of the critical angle of Eq. 41
   int interior;            // boundary particles also meet the other disk's interior ones
-  int central;             // push along x_j - x_i instead of Eq. 41's normal
+  enum Law { AVERAGE, CENTRAL, COLOUR };
+  int law;                 // the pair normal: Eq. 41, x_j - x_i, or the colour law
   double area_factor;      // contact length A_i per boundary particle, in d0
   int every;               // steps between boundary re-detections
   double **boundary;       // per atom: flag (0/1), outward normal x, y
@@ -76,8 +79,22 @@ class FixSPHGranContact : public Fix {
   double stats[4];
   int detect_now;
 
+  // colour law (sphgran_contact.h): per disk (index = molecule ID) its
+  // colour at d0/2 outside its outline; per atom and foreign disk met, up to
+  // NSLOT (disk ID, force coefficient c) of the last evaluation; the pairs of
+  // the full neighbour list between different disks, since the last build
+  static constexpr int NSLOT = 4;
+  std::vector<double> reference_colour, reference_slope;
+  double **slots;
+  std::vector<int> foreign_first, foreign_j;
+  int comm_mode;
+
   void detect_boundary();
   void update_normals();
+  void post_force_normal();
+  void post_force_colour();
+  void build_foreign_pairs();
+  void reference_colours();
 };
 
 }    // namespace LAMMPS_NS

@@ -15,6 +15,7 @@
 #include "pair_sphgran_elastic.h"
 #include "sphgran_contact.h"
 #include "sphgran_gather.h"
+#include "sphgran_kernel.h"
 #include "update.h"
 #include "variable.h"
 
@@ -43,7 +44,8 @@ double inward_sign(int face)
 ------------------------------------------------------------------------- */
 
 FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), have_previous(0), area_factor(1.0), force_flag(0), pair(nullptr)
+    Fix(lmp, narg, arg), have_previous(0), area_factor(1.0), mirror(0), force_flag(0),
+    pair(nullptr)
 {
   vector_flag = 1;
   size_vector = 2 * NFACES;
@@ -76,8 +78,16 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
       area_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (area_factor <= 0.0)
         error->all(FLERR, "Fix sphgran/wall: area (contact length per particle, in d0) must be > 0");
+    } else if (strcmp(arg[iarg], "law") == 0) {
+      if (strcmp(arg[iarg + 1], "colour") && strcmp(arg[iarg + 1], "mirror"))
+        error->all(FLERR,
+                   "Fix sphgran/wall: law must be 'colour' (the wall as a rigid flat body, the "
+                   "default) or 'mirror' (Eq. 42-43 against the mirror particle), not {}",
+                   arg[iarg + 1]);
+      mirror = strcmp(arg[iarg + 1], "mirror") == 0;
     } else {
-      error->all(FLERR, "Unknown fix sphgran/wall keyword: {} (expected xlo, xhi, ylo, yhi, area)",
+      error->all(FLERR,
+                 "Unknown fix sphgran/wall keyword: {} (expected xlo, xhi, ylo, yhi, area, law)",
                  arg[iarg]);
     }
     iarg += 2;
@@ -186,9 +196,12 @@ void FixSPHGranWall::setup(int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   the contact law of Eq. 36 and 42-43 between particle i and its mirror
-   image behind the wall: distance 2s, velocity mirrored about the moving
-   wall, a rigid counterface (E, rho c -> infinity)
+   the contact law of Eq. 36 and 42-43 against a rigid counterface
+   (E, rho c -> infinity). Colour law: the wall is a flat rigid body whose
+   colour at distance z is that of a half-plane (HalfPlaneColour2D); it has
+   no particles of its own, so the particle carries the whole traction.
+   Mirror law: between particle i and its mirror image behind the wall
+   (distance 2z, velocity mirrored about the moving wall).
 ------------------------------------------------------------------------- */
 
 void FixSPHGranWall::post_force(int /*vflag*/)
@@ -199,6 +212,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
   }
   double **x = atom->x, **f = atom->f, **vest = atom->vest;
   const int *mask = atom->mask, *type = atom->type;
+  const HalfPlaneColour2D &half_plane = HalfPlaneColour2D::instance();
   force_flag = 0;
   for (int k = 0; k < NFACES; k++) wall_force[k] = wall_moment[k] = 0.0;
   pushes.clear();
@@ -207,27 +221,40 @@ void FixSPHGranWall::post_force(int /*vflag*/)
     if (!(mask[i] & groupbit)) continue;
     const int itype = type[i];
     const double d0 = pair->particle_spacing(itype);
+    const CubicSpline2D &kernel = pair->kernel(itype, itype);
+    const Material &mat = pair->material(itype);
+    const PenaltyParameters penalty =
+        rigid_penalty_parameters(pair->density(i), pair->sound_speed(i), mat.E, d0);
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const Vec2 n_w = inward[k];
       const double s = (x[i][k / 2] - position[k]) * inward_sign(k);    // distance inside
-      if (s >= 0.5 * d0) continue;
-      const Vec2 r_mirror = {-2.0 * s * n_w.x, -2.0 * s * n_w.y};
-      const Vec2 n_av = {-n_w.x, -n_w.y};
       const Vec2 v_i = {vest[i][0], vest[i][1]};
-      const double relative_normal = dot(v_i, n_w) - speed[k] * inward_sign(k);
-      const Vec2 v_mirror = {v_i.x - 2.0 * relative_normal * n_w.x,
-                             v_i.y - 2.0 * relative_normal * n_w.y};
-      const double depth = penetration(d0, d0, r_mirror, n_av);
-      const double rate = penetration_rate(v_i, v_mirror, n_av);
-      const Material &mat = pair->material(itype);
-      const PenaltyParameters penalty =
-          rigid_penalty_parameters(pair->density(i), pair->sound_speed(i), mat.E, d0);
-      const double traction = contact_traction(depth, rate, penalty);
-      if (traction <= 0.0) continue;
-      const double weight =
-          area_factor * d0 * pair->volume(i) * pair->kernel(itype, itype).value(2.0 * s);
-      const double push = traction * weight;
+      const double approach = speed[k] * inward_sign(k) - dot(v_i, n_w);
+      double push = 0.0;
+      if (mirror) {
+        if (s >= 0.5 * d0) continue;
+        const Vec2 r_mirror = {-2.0 * s * n_w.x, -2.0 * s * n_w.y};
+        const Vec2 n_av = {-n_w.x, -n_w.y};
+        const Vec2 v_mirror = {v_i.x + 2.0 * approach * n_w.x, v_i.y + 2.0 * approach * n_w.y};
+        const double depth = penetration(d0, d0, r_mirror, n_av);
+        const double rate = penetration_rate(v_i, v_mirror, n_av);
+        const double traction = contact_traction(depth, rate, penalty);
+        if (traction <= 0.0) continue;
+        push = traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * s);
+      } else {
+        if (s >= kernel.support()) continue;
+        const ColourReference ref = {half_plane.colour(0.5 * d0 * kernel.inv_h),
+                                     half_plane.line_density(0.5 * d0 * kernel.inv_h) *
+                                         kernel.inv_h};
+        const double slope = half_plane.line_density(s * kernel.inv_h) * kernel.inv_h;
+        const double depth = colour_penetration(half_plane.colour(s * kernel.inv_h), ref);
+        const double traction = contact_traction(depth, approach * slope / ref.slope, penalty);
+        if (traction <= 0.0) continue;
+        push = colour_force_coefficient(traction, area_factor * d0, pair->volume(i),
+                                        kernel.value(d0), 1.0, ref) *
+            slope;
+      }
       f[i][0] += push * n_w.x;
       f[i][1] += push * n_w.y;
       wall_force[k] += push;

@@ -20,7 +20,9 @@ FixStyle(sphgran/wall,FixSPHGranWall);
 namespace LAMMPS_NS {
 
 // Rigid planar walls that push SPH particles through the contact law of
-// fix sphgran/contact (sphgran_contact.h), seen as a mirror particle.
+// fix sphgran/contact (sphgran_contact.h): by default the colour law with
+// the wall as a rigid flat body (its colour field that of a half-plane),
+// or (law mirror) Eq. 42-43 against the particle's mirror image.
 class FixSPHGranWall : public Fix {
  public:
   FixSPHGranWall(class LAMMPS *, int, char **);
@@ -54,6 +56,7 @@ class FixSPHGranWall : public Fix {
   double position[NFACES], previous[NFACES], speed[NFACES];
   int have_previous;
   double area_factor;
+  int mirror;    // law mirror instead of the colour law
   double wall_force[NFACES], wall_force_all[NFACES];
   double wall_moment[NFACES];    // sum of push times the coordinate along the wall
   struct Push {

@@ -85,6 +85,92 @@ inline void evaluate_pairs(int n, const double *__restrict r_squared,
     cubic_spline_2d(std::sqrt(r_squared[p]), inv_h[p], alpha_d[p], w[p], dw_over_r[p]);
 }
 
+// The colour (Eq. 37) that a half-plane of unit density filled with the
+// kernel of Eq. 10 produces at distance z in front of its edge, and its
+// slope: colour(q) = integral of W over the half-plane, q = z / h, and
+// -d colour/dz = line_density(q) / h, where line_density is W integrated
+// along a line at distance q h. colour(0) = 1/2, colour(q >= 2) = 0. This is
+// the field of a flat rigid body (fix sphgran/wall) in the contact law of
+// fix sphgran/contact normal colour. Tabulated once (4096 intervals over the
+// support, Gauss-Legendre across each line, Simpson along the normal; colour
+// interpolated as a cubic Hermite, line_density linearly).
+class HalfPlaneColour2D {
+ public:
+  static const HalfPlaneColour2D &instance()
+  {
+    static const HalfPlaneColour2D table;
+    return table;
+  }
+  // dimensionless: multiply line_density by 1/h for the slope in 1/length
+  double colour(double q) const
+  {
+    // cubic Hermite with the slopes -line_density, so that colour and
+    // line_density agree as function and derivative
+    if (q <= 0.0) return colour_table[0];
+    if (q >= 2.0) return 0.0;
+    const double u = q / STEP;
+    const int k = (int) u;
+    const double t = u - k, t2 = t * t, t3 = t2 * t;
+    return (2.0 * t3 - 3.0 * t2 + 1.0) * colour_table[k] - (t3 - 2.0 * t2 + t) * STEP * line_table[k] +
+        (-2.0 * t3 + 3.0 * t2) * colour_table[k + 1] - (t3 - t2) * STEP * line_table[k + 1];
+  }
+  double line_density(double q) const { return interpolate(line_table, q); }
+
+  // the kernel of Eq. 10 with h = 1, integrated along the line at distance q
+  static double line_integral(double q)
+  {
+    // w(R) on the segments R < 1 and 1 < R < 2 of the line, where w is smooth
+    static const double node[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                   -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                                   0.7966664774136267,  0.9602898564975363};
+    static const double weight[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                     0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                     0.2223810344533745, 0.1012285362903763};
+    if (q >= 2.0) return 0.0;
+    const double q2 = q * q;
+    const double t_inner = q < 1.0 ? std::sqrt(1.0 - q2) : 0.0, t_outer = std::sqrt(4.0 - q2);
+    const CubicSpline2D unit(1.0);
+    double sum = 0.0;
+    const double bounds[3] = {0.0, t_inner, t_outer};
+    for (int s = 0; s < 2; s++) {
+      const double half = 0.5 * (bounds[s + 1] - bounds[s]), mid = 0.5 * (bounds[s + 1] + bounds[s]);
+      if (half <= 0.0) continue;
+      for (int k = 0; k < 8; k++) {
+        const double t = mid + half * node[k];
+        sum += half * weight[k] * unit.value(std::sqrt(q2 + t * t));
+      }
+    }
+    return 2.0 * sum;    // both halves of the line
+  }
+
+ private:
+  static constexpr int INTERVALS = 4096;
+  static constexpr double STEP = 2.0 / INTERVALS;
+  double colour_table[INTERVALS + 1], line_table[INTERVALS + 1];
+
+  HalfPlaneColour2D()
+  {
+    for (int k = 0; k <= INTERVALS; k++) line_table[k] = line_integral(k * STEP);
+    // colour(q) = integral of line_density from q to 2, Simpson on each
+    // interval with its midpoint
+    colour_table[INTERVALS] = 0.0;
+    for (int k = INTERVALS - 1; k >= 0; k--) {
+      const double mid = line_integral((k + 0.5) * STEP);
+      colour_table[k] = colour_table[k + 1] + STEP / 6.0 * (line_table[k] + 4.0 * mid + line_table[k + 1]);
+    }
+  }
+
+  static double interpolate(const double *table, double q)
+  {
+    if (q <= 0.0) return table[0];
+    if (q >= 2.0) return 0.0;
+    const double u = q / STEP;
+    const int k = (int) u;
+    const double frac = u - k;
+    return table[k] + frac * (table[k + 1] - table[k]);
+  }
+};
+
 }    // namespace SPHGRAN
 
 #endif
