@@ -130,6 +130,17 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");
   expect_error(scene, "fix w all sphgran/wall xhi 0.005 xhi 0.006", "wall xhi given twice");
   expect_error(scene, "fix w all sphgran/wall zlo 0", "Unknown fix sphgran/wall keyword: zlo");
+  expect_error(scene, "fix w all sphgran/wall xhi 0.005 law hertz",
+               "law must be 'colour' .* or 'mirror'");
+  // six disks created on top of each other: the colour law refuses to push
+  // a particle out of five disks at once instead of producing nonsense
+  expect_error(with(scene, {"create_atoms 0 single 1e-5 0 0 mol disk 2 rotate 0 0 0 1",
+                            "create_atoms 0 single 0 1e-5 0 mol disk 3 rotate 0 0 0 1",
+                            "create_atoms 0 single -1e-5 0 0 mol disk 4 rotate 0 0 0 1",
+                            "create_atoms 0 single 0 -1e-5 0 mol disk 5 rotate 0 0 0 1",
+                            "create_atoms 0 single 2e-5 0 0 mol disk 6 rotate 0 0 0 1",
+                            "fix c all sphgran/contact"}),
+               "run 0", "penetrates more than 4 other disks at once");
   // a wall through the disk, or outside the box, stops the run
   expect_error(with(scene, {"fix w all sphgran/wall xhi 0.001"}), "run 0",
                "wall xhi at 0.001 has particles behind it");

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <utility>
 
@@ -41,7 +42,7 @@ enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)), interior(1),
     law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
-    stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), comm_mode(0)
+    stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -119,6 +120,7 @@ FixSPHGranContact::~FixSPHGranContact()
   atom->delete_callback(id, Atom::GROW);
   memory->destroy(boundary);
   memory->destroy(slots);
+  memory->destroy(candidate);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -313,24 +315,53 @@ void FixSPHGranContact::post_force_normal()
 }
 
 /* ----------------------------------------------------------------------
-   the pairs of the full list between particles of different disks; the
-   list holds all pairs within the kernel support plus the skin
+   the pairs of the full list between particles of different disks that the
+   colour law can act on until the next build, each particle's sorted by
+   disk. A particle can only be inside another disk (p > 0) if a particle of
+   that disk is within 1.5 d0 (the colour of a body at 1.5 d0 from its
+   nearest particle is 0.09 in the flat limit, well below the 0.19-0.26 of
+   its outline); atoms that move at most skin/2 between builds keep any pair
+   farther than 1.5 d0 + skin out of that range. Such "candidates" sum their
+   colours; a pair is kept if either side is one.
 ------------------------------------------------------------------------- */
 
 void FixSPHGranContact::build_foreign_pairs()
 {
+  double **x = atom->x;
   const tagint *molecule = atom->molecule;
+  const int *type = atom->type;
   const int inum = list->inum;
+  const double skin = neighbor->skin;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = list->ilist[ii];
+    const double reach = 1.5 * pair->particle_spacing(type[i]) + skin;
+    const int *jlist = list->firstneigh[i];
+    candidate[i] = 0.0;
+    for (int jj = 0; jj < list->numneigh[i] && candidate[i] == 0.0; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] == molecule[i]) continue;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      if (dx * dx + dy * dy < reach * reach) candidate[i] = 1.0;
+    }
+  }
+  comm_mode = 2;
+  comm->forward_comm(this, 1);
+
   foreign_first.assign(inum + 1, 0);
   foreign_j.clear();
   for (int ii = 0; ii < inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
-    foreign_first[ii] = (int) foreign_j.size();
+    const int first = (int) foreign_j.size();
+    foreign_first[ii] = first;
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (molecule[j] != molecule[i]) foreign_j.push_back(j);
+      if (molecule[j] != molecule[i] && (candidate[i] != 0.0 || candidate[j] != 0.0))
+        foreign_j.push_back(j);
     }
+    // by disk, so that pass 1 meets each foreign disk as one run
+    std::stable_sort(foreign_j.begin() + first, foreign_j.end(),
+                     [molecule](int a, int b) { return molecule[a] < molecule[b]; });
   }
   foreign_first[inum] = (int) foreign_j.size();
 }
@@ -391,6 +422,16 @@ void FixSPHGranContact::reference_colours()
       reference_colour[d] = sums[2 * d] / NSAMPLE;
       reference_slope[d] = sums[2 * d + 1] / NSAMPLE;
     }
+  tagint unresolved = 0, any_unresolved = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (reference_slope[atom->molecule[i]] <= 0.0) unresolved = atom->molecule[i];
+  MPI_Allreduce(&unresolved, &any_unresolved, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (any_unresolved)
+    error->all(FLERR,
+               "Fix sphgran/contact: disk {} has no colour at its outline (its particles are "
+               "not within the kernel support of a circle of its area around its centre); "
+               "check that each molecule is one compact disk with consistent image flags",
+               any_unresolved);
 }
 
 /* ----------------------------------------------------------------------
@@ -418,60 +459,59 @@ void FixSPHGranContact::post_force_colour()
   double deepest = 0.0, nboundary = 0.0;
   for (int i = 0; i < nlocal; i++) nboundary += boundary[i][FLAG];
 
-  // pass 1: per owned particle and foreign disk, colour, its rate and the
-  // nearest particle (whose material enters Eq. 36)
-  struct Met {
-    tagint disk;
-    double colour, rate, nearest_sq;
-    int nearest;
-  };
+  // pass 1, candidates only: per foreign disk (a run of the sorted pairs),
+  // colour, its rate and the nearest particle (whose material enters Eq. 36)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    constexpr int MAXMET = 16;    // a particle of a 7-particle disk meets up to 6
-    Met met[MAXMET];
-    int nmet = 0;
+    for (int k = 0; k < 2 * NSLOT; k++) slots[i][k] = 0.0;
+    if (candidate[i] == 0.0) continue;
     const int itype = type[i];
-    for (int p = foreign_first[ii]; p < foreign_first[ii + 1]; p++) {
-      const int j = foreign_j[p];
-      const int jtype = type[j];
-      const Vec2 r_ji = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
-      const double rsq = dot(r_ji, r_ji);
-      if (rsq >= detection_sq[itype * ntp1 + jtype]) continue;
-      int k = 0;
-      while (k < nmet && met[k].disk != molecule[j]) k++;
-      if (k == nmet) {
-        if (nmet == MAXMET)
-          error->one(FLERR,
-                     "Fix sphgran/contact: atom {} is within the kernel support of more than {} "
-                     "other disks; disks that small cannot be resolved (use more particles per "
-                     "disk)",
-                     tag[i], MAXMET);
-        met[nmet++] = {molecule[j], 0.0, 0.0, rsq, j};
-      }
-      double w, dw_over_r;
-      pair->kernel(itype, jtype).evaluate(std::sqrt(rsq), w, dw_over_r);
-      const Vec2 v_ij = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1]};
-      met[k].colour += pair->volume(j) * w;
-      met[k].rate += pair->volume(j) * dw_over_r * dot(r_ji, v_ij);
-      if (rsq < met[k].nearest_sq) {
-        met[k].nearest_sq = rsq;
-        met[k].nearest = j;
-      }
-    }
-    for (int k = 0; k < NSLOT; k++) slots[i][2 * k] = slots[i][2 * k + 1] = 0.0;
     const Material &mat_i = pair->material(itype);
     const double d_i = pair->particle_spacing(itype);
+    // the kernels of all of i's pairs in one vectorised loop
+    const int first = foreign_first[ii], count = foreign_first[ii + 1] - first;
+    stage_r_squared.resize(count);
+    stage_inv_h.resize(count);
+    stage_alpha_d.resize(count);
+    stage_w.resize(count);
+    stage_dw_over_r.resize(count);
+    for (int p = 0; p < count; p++) {
+      const int j = foreign_j[first + p];
+      const CubicSpline2D &kernel = pair->kernel(itype, type[j]);
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      stage_r_squared[p] = dx * dx + dy * dy;
+      stage_inv_h[p] = kernel.inv_h;
+      stage_alpha_d[p] = kernel.alpha_d;
+    }
+    evaluate_pairs(count, stage_r_squared.data(), stage_inv_h.data(), stage_alpha_d.data(),
+                   stage_w.data(), stage_dw_over_r.data());
     int nactive = 0;
-    for (int k = 0; k < nmet; k++) {
-      const ColourReference ref = {reference_colour[met[k].disk], reference_slope[met[k].disk]};
-      const double depth = colour_penetration(met[k].colour, ref);
+    for (int run = 0; run < count;) {
+      const tagint disk = molecule[foreign_j[first + run]];
+      double colour = 0.0, rate = 0.0, nearest_sq = std::numeric_limits<double>::max();
+      int nearest = -1, p = run;
+      for (; p < count && molecule[foreign_j[first + p]] == disk; p++) {
+        const int j = foreign_j[first + p];
+        if (stage_w[p] <= 0.0) continue;    // beyond the support
+        const Vec2 r_ji = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
+        const Vec2 v_ij = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1]};
+        colour += pair->volume(j) * stage_w[p];
+        rate += pair->volume(j) * stage_dw_over_r[p] * dot(r_ji, v_ij);
+        if (stage_r_squared[p] < nearest_sq) {
+          nearest_sq = stage_r_squared[p];
+          nearest = j;
+        }
+      }
+      run = p;
+      if (nearest < 0) continue;
+      const ColourReference ref = {reference_colour[disk], reference_slope[disk]};
+      const double depth = colour_penetration(colour, ref);
       if (depth <= 0.0) continue;
-      const int j = met[k].nearest;
-      const double d_j = pair->particle_spacing(type[j]);
+      const double d_j = pair->particle_spacing(type[nearest]);
       const PenaltyParameters penalty = penalty_parameters(
-          pair->density(i), pair->sound_speed(i), mat_i.E, pair->density(j), pair->sound_speed(j),
-          pair->material(type[j]).E, 0.5 * (d_i + d_j));
-      const double traction = contact_traction(depth, met[k].rate / ref.slope, penalty);
+          pair->density(i), pair->sound_speed(i), mat_i.E, pair->density(nearest),
+          pair->sound_speed(nearest), pair->material(type[nearest]).E, 0.5 * (d_i + d_j));
+      const double traction = contact_traction(depth, rate / ref.slope, penalty);
       deepest = std::max(deepest, depth / d_i);
       if (traction <= 0.0) continue;
       if (nactive == NSLOT)
@@ -479,7 +519,7 @@ void FixSPHGranContact::post_force_colour()
                    "Fix sphgran/contact: atom {} penetrates more than {} other disks at once; "
                    "the disks overlap far beyond contact (check the packing and the time step)",
                    tag[i], NSLOT);
-      slots[i][2 * nactive] = (double) met[k].disk;
+      slots[i][2 * nactive] = (double) disk;
       slots[i][2 * nactive++ + 1] =
           colour_force_coefficient(traction, area_factor * d_i, pair->volume(i),
                                    pair->kernel(itype, itype).value(d_i), 0.5, ref);
@@ -500,9 +540,16 @@ void FixSPHGranContact::post_force_colour()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int itype = type[i];
+    const bool i_inside = slots[i][1] != 0.0;
+    tagint run_disk = -1;    // the pairs come in runs of one disk
+    double c_i = 0.0;
     for (int p = foreign_first[ii]; p < foreign_first[ii + 1]; p++) {
       const int j = foreign_j[p];
-      const double c_i = coefficient(i, molecule[j]), c_j = coefficient(j, molecule[i]);
+      if (molecule[j] != run_disk) {
+        run_disk = molecule[j];
+        c_i = i_inside ? coefficient(i, run_disk) : 0.0;
+      }
+      const double c_j = slots[j][1] != 0.0 ? coefficient(j, molecule[i]) : 0.0;
       if (c_i == 0.0 && c_j == 0.0) continue;
       const int jtype = type[j];
       const Vec2 r_ji = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
@@ -646,9 +693,11 @@ int FixSPHGranContact::pack_forward_comm(int n, int *list_, double *buf, int /*p
   if (comm_mode == 0) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < NBOUNDARY; c++) buf[m++] = boundary[list_[k]][c];
-  } else {
+  } else if (comm_mode == 1) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < 2 * NSLOT; c++) buf[m++] = slots[list_[k]][c];
+  } else {
+    for (int k = 0; k < n; k++) buf[m++] = candidate[list_[k]];
   }
   return m;
 }
@@ -659,9 +708,11 @@ void FixSPHGranContact::unpack_forward_comm(int n, int first, double *buf)
   if (comm_mode == 0) {
     for (int i = first; i < first + n; i++)
       for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = buf[m++];
-  } else {
+  } else if (comm_mode == 1) {
     for (int i = first; i < first + n; i++)
       for (int c = 0; c < 2 * NSLOT; c++) slots[i][c] = buf[m++];
+  } else {
+    for (int i = first; i < first + n; i++) candidate[i] = buf[m++];
   }
 }
 
@@ -673,6 +724,7 @@ void FixSPHGranContact::grow_arrays(int nmax)
 {
   memory->grow(boundary, nmax, NBOUNDARY, "sphgran/contact:boundary");
   memory->grow(slots, nmax, 2 * NSLOT, "sphgran/contact:slots");
+  memory->grow(candidate, nmax, "sphgran/contact:candidate");
   array_atom = boundary;
 }
 
@@ -695,7 +747,7 @@ int FixSPHGranContact::unpack_exchange(int nlocal, double *buf)
 
 double FixSPHGranContact::memory_usage()
 {
-  return (double) atom->nmax * (NBOUNDARY + 2 * NSLOT) * sizeof(double) +
+  return (double) atom->nmax * (NBOUNDARY + 2 * NSLOT + 1) * sizeof(double) +
       (double) (foreign_first.capacity() + foreign_j.capacity()) * sizeof(int) +
       (double) contacts.capacity() * sizeof(ParticleContact);
 }

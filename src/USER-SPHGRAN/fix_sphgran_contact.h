@@ -80,14 +80,17 @@ class FixSPHGranContact : public Fix {
   int detect_now;
 
   // colour law (sphgran_contact.h): per disk (index = molecule ID) its
-  // colour at d0/2 outside its outline; per atom and foreign disk met, up to
-  // NSLOT (disk ID, force coefficient c) of the last evaluation; the pairs of
-  // the full neighbour list between different disks, since the last build
+  // colour at d0/2 outside its outline; per atom, up to NSLOT (disk ID,
+  // force coefficient c) of the disks it is inside; the pairs of the full
+  // neighbour list between different disks that can touch before the next
+  // build (build_foreign_pairs)
   static constexpr int NSLOT = 4;
   std::vector<double> reference_colour, reference_slope;
   double **slots;
+  double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;
   int comm_mode;
+  std::vector<double> stage_r_squared, stage_inv_h, stage_alpha_d, stage_w, stage_dw_over_r;
 
   void detect_boundary();
   void update_normals();

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# The contact's share of the step on the dense packing of bench/throughput
+# (392 disks x 61 particles, every disk pressing on six others): in.packing
+# with each contact law and in.packing-free (SPH alone), interleaved, REPEATS
+# runs of STEPS steps each on 1 rank; prints the median loop and Modify
+# times (fix sphgran/integrate, plus fix sphgran/contact where present) and
+# the contact's share, (Modify - Modify free) / loop.
+#   bench/contact_share.sh LMP [REPEATS] [STEPS]
+set -euo pipefail
+lmp=$(realpath "$1")
+repeats=${2:-3}
+steps=${3:-200}
+cd "$(dirname "$0")/throughput"
+laws=(colour central average free)
+declare -A loops modifies
+for ((r = 0; r < repeats; r++)); do
+  for law in "${laws[@]}"; do
+    if [ "$law" = free ]; then
+      out=$("$lmp" -in in.packing-free -var steps "$steps" -log none)
+    else
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal "$law" -log none)
+    fi
+    loops[$law]+="$(awk '/^Loop time/ {print $4}' <<<"$out") "
+    modifies[$law]+="$(awk '/^Modify/ {print $3}' <<<"$out") "
+  done
+done
+median() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
+free_modify=$(median "${modifies[free]}")
+printf '%-8s %10s %10s %8s   (medians of %d runs of %d steps, 1 rank)\n' law loop_s modify_s share "$repeats" "$steps"
+for law in "${laws[@]}"; do
+  loop=$(median "${loops[$law]}")
+  modify=$(median "${modifies[$law]}")
+  share=$(awk -v m="$modify" -v f="$free_modify" -v l="$loop" 'BEGIN {printf "%.1f%%", 100 * (m - f) / l}')
+  printf '%-8s %10s %10s %8s\n' "$law" "$loop" "$modify" "$share"
+done
