@@ -42,7 +42,8 @@ enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)), interior(1),
     law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
-    stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0)
+    stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0),
+    contacts_step(-1)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -319,7 +320,7 @@ void FixSPHGranContact::post_force_normal()
    colour law can act on until the next build, each particle's sorted by
    disk. A particle can only be inside another disk (p > 0) if a particle of
    that disk is within 1.5 d0 (the colour of a body at 1.5 d0 from its
-   nearest particle is 0.09 in the flat limit, well below the 0.19-0.26 of
+   nearest particle is 0.12 in the flat limit, below the 0.19-0.26 of
    its outline); atoms that move at most skin/2 between builds keep any pair
    farther than 1.5 d0 + skin out of that range. Such "candidates" sum their
    colours; a pair is kept if either side is one.
@@ -397,6 +398,9 @@ void FixSPHGranContact::reference_colours()
   for (tagint d = 1; d <= ndisks; d++) sample_radius[d] = std::sqrt(sums[2 * d] / MY_PI);
 
   std::fill(local.begin(), local.end(), 0.0);
+  std::vector<Vec2> directions(NSAMPLE);
+  for (int s = 0; s < NSAMPLE; s++)
+    directions[s] = {std::cos(2.0 * MY_PI * s / NSAMPLE), std::sin(2.0 * MY_PI * s / NSAMPLE)};
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; i++) {
     const tagint disk = atom->molecule[i];
@@ -405,9 +409,7 @@ void FixSPHGranContact::reference_colours()
     const double radius = sample_radius[disk] + 0.5 * pair->particle_spacing(atom->type[i]);
     double unwrapped[3];
     domain->unmap(x[i], atom->image[i], unwrapped);
-    for (int s = 0; s < NSAMPLE; s++) {
-      const double angle = 2.0 * MY_PI * s / NSAMPLE;
-      const Vec2 direction = {std::cos(angle), std::sin(angle)};
+    for (const Vec2 &direction : directions) {
       const Vec2 offset = {centres[3 * disk] + radius * direction.x - unwrapped[0],
                            centres[3 * disk + 1] + radius * direction.y - unwrapped[1]};
       const double r = std::sqrt(dot(offset, offset));
@@ -435,12 +437,43 @@ void FixSPHGranContact::reference_colours()
 }
 
 /* ----------------------------------------------------------------------
-   the colour contact law (sphgran_contact.h): pass 1 sums each owned
-   particle's colour from every foreign disk it meets and turns it into a
-   force coefficient; the coefficients go to the ghosts; pass 2 applies the
+   the colour law's force on owned atom i from atom j of another disk, from
+   the coefficients of the last evaluation; false where there is none
+------------------------------------------------------------------------- */
+
+inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, double &fy) const
+{
+  const auto &pi = pair->particle(i), &pj = pair->particle(j);
+  auto coefficient = [this](int atom_index, tagint disk) {
+    const double *s = slots[atom_index];
+    if (s[1] == 0.0) return 0.0;    // inside no disk
+    for (int k = 0; k < NSLOT; k++)
+      if (s[2 * k] == (double) disk) return s[2 * k + 1];
+    return 0.0;
+  };
+  const double c_i = coefficient(i, pj.molecule), c_j = coefficient(j, pi.molecule);
+  if (c_i == 0.0 && c_j == 0.0) return false;
+  const double rx = pi.x - pj.x, ry = pi.y - pj.y;
+  const double rsq = rx * rx + ry * ry;
+  const CubicSpline2D &kernel = pair->kernel(pi.type, pj.type);
+  if (rsq >= kernel.support() * kernel.support()) return false;
+  double w, dw_over_r;
+  kernel.evaluate(std::sqrt(rsq), w, dw_over_r);
+  const double scale = -(c_i * pj.volume + c_j * pi.volume) * dw_over_r;
+  fx = scale * rx;    // along x_i - x_j
+  fy = scale * ry;
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   the colour contact law (sphgran_contact.h): pass 1 sums each candidate's
+   colour from every foreign disk it meets and turns it into a force
+   coefficient; the coefficients go to the ghosts; pass 2 applies the
    central pair forces to owned particles (each rank holds the full list of
    its owned particles, so a pair across ranks is evaluated on both with the
-   same numbers: equal and opposite to the bit)
+   same numbers: equal and opposite to the bit). The loops read the pair
+   style's packed particle records (position, velocity estimate, volume,
+   disk) of this step.
 ------------------------------------------------------------------------- */
 
 void FixSPHGranContact::post_force_colour()
@@ -448,11 +481,9 @@ void FixSPHGranContact::post_force_colour()
   if (neighbor->ago == 0 || (int) foreign_first.size() != list->inum + 1) build_foreign_pairs();
   if (update->setupflag) reference_colours();
 
-  double **x = atom->x, **f = atom->f, **vest = atom->vest;
-  const tagint *molecule = atom->molecule, *tag = atom->tag;
-  const int *type = atom->type;
+  double **f = atom->f;
+  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
-  const int ntp1 = atom->ntypes + 1;
   const int inum = list->inum;
   const int *ilist = list->ilist;
 
@@ -465,10 +496,7 @@ void FixSPHGranContact::post_force_colour()
     const int i = ilist[ii];
     for (int k = 0; k < 2 * NSLOT; k++) slots[i][k] = 0.0;
     if (candidate[i] == 0.0) continue;
-    const int itype = type[i];
-    const Material &mat_i = pair->material(itype);
-    const double d_i = pair->particle_spacing(itype);
-    // the kernels of all of i's pairs in one vectorised loop
+    const auto &pi = pair->particle(i);
     const int first = foreign_first[ii], count = foreign_first[ii + 1] - first;
     stage_r_squared.resize(count);
     stage_inv_h.resize(count);
@@ -476,27 +504,30 @@ void FixSPHGranContact::post_force_colour()
     stage_w.resize(count);
     stage_dw_over_r.resize(count);
     for (int p = 0; p < count; p++) {
-      const int j = foreign_j[first + p];
-      const CubicSpline2D &kernel = pair->kernel(itype, type[j]);
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      const auto &pj = pair->particle(foreign_j[first + p]);
+      const CubicSpline2D &kernel = pair->kernel(pi.type, pj.type);
+      const double dx = pi.x - pj.x, dy = pi.y - pj.y;
       stage_r_squared[p] = dx * dx + dy * dy;
       stage_inv_h[p] = kernel.inv_h;
       stage_alpha_d[p] = kernel.alpha_d;
     }
+    // the kernels of all of i's pairs in one vectorised loop
     evaluate_pairs(count, stage_r_squared.data(), stage_inv_h.data(), stage_alpha_d.data(),
                    stage_w.data(), stage_dw_over_r.data());
+    const double d_i = pair->particle_spacing(pi.type);
     int nactive = 0;
     for (int run = 0; run < count;) {
-      const tagint disk = molecule[foreign_j[first + run]];
+      const tagint disk = pair->particle(foreign_j[first + run]).molecule;
       double colour = 0.0, rate = 0.0, nearest_sq = std::numeric_limits<double>::max();
       int nearest = -1, p = run;
-      for (; p < count && molecule[foreign_j[first + p]] == disk; p++) {
+      for (; p < count; p++) {
         const int j = foreign_j[first + p];
+        const auto &pj = pair->particle(j);
+        if (pj.molecule != disk) break;
         if (stage_w[p] <= 0.0) continue;    // beyond the support
-        const Vec2 r_ji = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
-        const Vec2 v_ij = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1]};
-        colour += pair->volume(j) * stage_w[p];
-        rate += pair->volume(j) * stage_dw_over_r[p] * dot(r_ji, v_ij);
+        const double v_dot_x = (pi.vx - pj.vx) * (pi.x - pj.x) + (pi.vy - pj.vy) * (pi.y - pj.y);
+        colour += pj.volume * stage_w[p];
+        rate += pj.volume * stage_dw_over_r[p] * v_dot_x;
         if (stage_r_squared[p] < nearest_sq) {
           nearest_sq = stage_r_squared[p];
           nearest = j;
@@ -507,10 +538,11 @@ void FixSPHGranContact::post_force_colour()
       const ColourReference ref = {reference_colour[disk], reference_slope[disk]};
       const double depth = colour_penetration(colour, ref);
       if (depth <= 0.0) continue;
-      const double d_j = pair->particle_spacing(type[nearest]);
+      const int jtype = pair->particle(nearest).type;
       const PenaltyParameters penalty = penalty_parameters(
-          pair->density(i), pair->sound_speed(i), mat_i.E, pair->density(nearest),
-          pair->sound_speed(nearest), pair->material(type[nearest]).E, 0.5 * (d_i + d_j));
+          pair->density(i), pair->sound_speed(i), pair->material(pi.type).E,
+          pair->density(nearest), pair->sound_speed(nearest), pair->material(jtype).E,
+          0.5 * (d_i + pair->particle_spacing(jtype)));
       const double traction = contact_traction(depth, rate / ref.slope, penalty);
       deepest = std::max(deepest, depth / d_i);
       if (traction <= 0.0) continue;
@@ -521,65 +553,75 @@ void FixSPHGranContact::post_force_colour()
                    tag[i], NSLOT);
       slots[i][2 * nactive] = (double) disk;
       slots[i][2 * nactive++ + 1] =
-          colour_force_coefficient(traction, area_factor * d_i, pair->volume(i),
-                                   pair->kernel(itype, itype).value(d_i), 0.5, ref);
+          colour_force_coefficient(traction, area_factor * d_i, pi.volume,
+                                   pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
     }
   }
   comm_mode = 1;
   comm->forward_comm(this, 2 * NSLOT);
 
   // pass 2: the central pair forces on owned particles
-  auto coefficient = [this](int atom_index, tagint disk) {
-    const double *s = slots[atom_index];
-    for (int k = 0; k < NSLOT; k++)
-      if (s[2 * k] == (double) disk) return s[2 * k + 1];
-    return 0.0;
-  };
-  contacts.clear();
   double ncontacts = 0.0, couple = 0.0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const int itype = type[i];
-    const bool i_inside = slots[i][1] != 0.0;
-    tagint run_disk = -1;    // the pairs come in runs of one disk
-    double c_i = 0.0;
-    for (int p = foreign_first[ii]; p < foreign_first[ii + 1]; p++) {
+    const int first = foreign_first[ii], end = foreign_first[ii + 1];
+    for (int p = first; p < end; p++) {
+      double fx, fy;
+      if (!colour_pair_force(i, foreign_j[p], fx, fy)) continue;
       const int j = foreign_j[p];
-      if (molecule[j] != run_disk) {
-        run_disk = molecule[j];
-        c_i = i_inside ? coefficient(i, run_disk) : 0.0;
-      }
-      const double c_j = slots[j][1] != 0.0 ? coefficient(j, molecule[i]) : 0.0;
-      if (c_i == 0.0 && c_j == 0.0) continue;
-      const int jtype = type[j];
-      const Vec2 r_ji = {x[i][0] - x[j][0], x[i][1] - x[j][1]};
-      const double rsq = dot(r_ji, r_ji);
-      if (rsq >= detection_sq[itype * ntp1 + jtype]) continue;
-      double w, dw_over_r;
-      pair->kernel(itype, jtype).evaluate(std::sqrt(rsq), w, dw_over_r);
-      const double scale = -(c_i * pair->volume(j) + c_j * pair->volume(i)) * dw_over_r;
-      const double fx = scale * r_ji.x, fy = scale * r_ji.y;    // on i, along x_i - x_j
+      const auto &pi = pair->particle(i), &pj = pair->particle(j);
+      const double rx = pi.x - pj.x, ry = pi.y - pj.y;
       f[i][0] += fx;
       f[i][1] += fy;
       if (evflag) {
         // each pair is visited from both sides: half of x_i - x_j times the force on i
-        double v[6] = {r_ji.x * fx, r_ji.y * fy, 0.0, r_ji.x * fy, 0.0, 0.0};
+        double v[6] = {rx * fx, ry * fy, 0.0, rx * fy, 0.0, 0.0};
         int owned[1] = {i};
         v_tally(1, owned, 2.0, v);
       }
       if (tag[i] < tag[j]) {
-        // force on disk_j from disk_i
-        contacts.push_back(
-            {molecule[i], molecule[j], -fx, -fy, x[i][0] - 0.5 * r_ji.x, x[i][1] - 0.5 * r_ji.y});
         ncontacts += 1.0;
-        couple += r_ji.x * fy - r_ji.y * fx;    // (x_i - x_j) x f_i
+        couple += rx * fy - ry * fx;    // (x_i - x_j) x f_i
       }
     }
   }
+  contacts_step = -1;    // recorded on demand (particle_contacts)
   stats[0] = ncontacts;
   stats[1] = nboundary;
   stats[2] = deepest;
   stats[3] = couple;
+}
+
+/* ---------------------------------------------------------------------- */
+
+const std::vector<FixSPHGranContact::ParticleContact> &FixSPHGranContact::particle_contacts()
+{
+  if (law == COLOUR && contacts_step != update->ntimestep) record_colour_contacts();
+  return contacts;
+}
+
+/* ----------------------------------------------------------------------
+   the colour law's particle contacts of the last step, each pair once over
+   all ranks (from the rank that owns the atom of the smaller ID)
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::record_colour_contacts()
+{
+  contacts.clear();
+  const tagint *tag = atom->tag;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int p = foreign_first[ii]; p < foreign_first[ii + 1]; p++) {
+      const int j = foreign_j[p];
+      double fx, fy;
+      if (tag[i] > tag[j] || !colour_pair_force(i, j, fx, fy)) continue;
+      const auto &pi = pair->particle(i), &pj = pair->particle(j);
+      // force on disk_j from disk_i, at the midpoint
+      contacts.push_back({pi.molecule, pj.molecule, -fx, -fy, 0.5 * (pi.x + pj.x),
+                          0.5 * (pi.y + pj.y)});
+    }
+  }
+  contacts_step = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
@@ -612,6 +654,7 @@ void FixSPHGranContact::restart(char *buf)
 
 std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
 {
+  particle_contacts();
   constexpr int NRECORD = 6;
   std::vector<double> mine;
   mine.reserve(NRECORD * contacts.size());

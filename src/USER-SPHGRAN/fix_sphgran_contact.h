@@ -46,7 +46,7 @@ class FixSPHGranContact : public Fix {
     tagint disk_i, disk_j;
     double fx, fy, x, y;
   };
-  const std::vector<ParticleContact> &particle_contacts() const { return contacts; }
+  const std::vector<ParticleContact> &particle_contacts();
 
   // the particle contacts of all ranks summed per pair of disks (a < b), on
   // rank 0 (empty on the others); collective. Force on b from a, and the
@@ -90,6 +90,7 @@ class FixSPHGranContact : public Fix {
   double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;
   int comm_mode;
+  bigint contacts_step;    // the step the colour law's contacts were recorded for
   std::vector<double> stage_r_squared, stage_inv_h, stage_alpha_d, stage_w, stage_dw_over_r;
 
   void detect_boundary();
@@ -97,6 +98,8 @@ class FixSPHGranContact : public Fix {
   void post_force_normal();
   void post_force_colour();
   void build_foreign_pairs();
+  bool colour_pair_force(int i, int j, double &fx, double &fy) const;
+  void record_colour_contacts();
   void reference_colours();
 };
 

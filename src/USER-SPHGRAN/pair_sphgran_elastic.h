@@ -75,6 +75,15 @@ class PairSPHGranElastic : public Pair {
     return kernels[itype * ntypes_plus_one + jtype];
   }
   double particle_spacing(int type) const { return spacing[type][type]; }
+  // what the pair loops read of each owned and ghost atom, packed in one
+  // cache line; after compute(): the positions, the velocity estimate
+  // (vx, vy), volume, mass, density, disk and type of the step
+  struct Particle {
+    double x, y, vx, vy, volume, mass, rho;
+    tagint molecule;
+    int type;
+  };
+  const Particle &particle(int i) const { return particles[i]; }
 
  protected:
   // switches and constants of the settings line
@@ -94,12 +103,6 @@ class PairSPHGranElastic : public Pair {
   int nmax;
   double *gradient_sums;    // pass 1, NGRADIENT per atom, reverse-communicated
   double *stress_terms;     // pass 2 inputs, NSTRESS per atom, forward-communicated
-  // what pass 1 reads of each owned and ghost atom, packed in one cache line
-  struct Particle {
-    double x, y, vx, vy, volume, mass, rho;
-    tagint molecule;
-    int type;
-  };
   Particle *particles;
   // the pairs of the same disk within the kernel support, found in pass 1
   // and walked again in pass 2, so that pass 2 evaluates no kernels
