@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's main-job command: set up and build, then run the cyclic
 # compression of examples/jamming (200 lead disks of 37 SPH particles, two
-# cycles, about 8 minutes on 2 cores), its DEM twin examples/jamming-dem
+# cycles, about 16 minutes on 2 cores), its DEM twin examples/jamming-dem
 # (calibrated on the same SPH disks; seconds) and the elastic-disk example,
 # and write their figures as PNG files into out/. Safe to run again: a run whose
 # decks and lmp binary are unchanged and whose output is complete is not

@@ -423,6 +423,40 @@ TEST(Collision, OneRankAndTwoRanksAgree)
                                  normal);
 }
 
+// Two disks in contact continue across a restart file as if the run had
+// not stopped: the colour law's reference colours come from the file (the
+// disks are deformed when it is written, so recomputing them would not do).
+TEST(Contact, ColourLawContinuesAcrossRestart)
+{
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  const std::string file = "sphgran_contact_restart." + std::to_string(nprocs) + ".bin";
+  const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+  State continued, restarted;
+  double touching;
+  {
+    Lammps lmp;
+    lmp.cmds(two_disks(1.0, 0.3 * RADIUS));
+    lmp.cmds({"run 2300", "write_restart " + file, "run 300"});
+    touching = lmp.equal("f_contact[1]");
+    continued = state_of(lmp, fields);
+  }
+  {
+    Lammps lmp;
+    lmp.cmds({"read_restart " + file,
+              "neighbor " + std::to_string(0.3 * ring_spacing(61, RADIUS)) + " bin",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact", "run 300"});
+    restarted = state_of(lmp, fields);
+  }
+  EXPECT_GT(touching, 0.0);    // the comparison covers contact
+  const double diff = relative_difference(continued, restarted);
+  EXPECT_LT(diff, 1e-12);
+  ::testing::Test::RecordProperty("restart_relative_difference", as_text(diff));
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) std::remove(file.c_str());
+}
+
 // The cyclic waveform drives a wall through a variable and continues across
 // a restart file as if the run had not stopped.
 TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)

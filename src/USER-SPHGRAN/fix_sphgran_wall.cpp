@@ -243,7 +243,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
         if (traction <= 0.0) continue;
         push = traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * s);
       } else {
-        if (s >= kernel.support()) continue;
+        if (s >= 0.5 * d0) continue;    // the colour falls with s: no penetration beyond d0/2
         const ColourReference ref = {half_plane.colour(0.5 * d0 * kernel.inv_h),
                                      half_plane.line_density(0.5 * d0 * kernel.inv_h) *
                                          kernel.inv_h};
