@@ -181,3 +181,33 @@ TEST(ElasticBody, ArtificialStressPreventsTensileFragmentation)
   EXPECT_EQ(with, 1.0);
   ::testing::Test::RecordProperty("fragments_without_artificial_stress", as_text(without));
 }
+
+// A clamp: particles outside the integrating group do not move, but their
+// density and stress respond to the body pushed against them (a clamp whose
+// stress stays zero makes a cantilever's root soft; examples/oscillating-plate).
+TEST(ElasticBody, ClampOutsideTheGroupCarriesStress)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, ""));
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+            "region left block INF -1e-3 INF INF INF INF", "group clamp region left",
+            "group body subtract all clamp", "fix int body sphgran/integrate",
+            "velocity body set -1.0 0 0", "run 100"});
+  const auto x = lmp.gather(Lammps::X), rho = lmp.gather(Lammps::RHO);
+  const auto sxx = lmp.gather(Lammps::SXX);
+  double clamp_strain = 0.0, clamp_stress = 0.0;
+  int nclamp = 0;
+  for (size_t i = 0; i < x.size(); i++) {
+    if (x[i] >= -1e-3) continue;
+    nclamp++;
+    clamp_strain = std::max(clamp_strain, std::fabs(rho[i] / RHO0 - 1.0));
+    clamp_stress = std::max(clamp_stress, std::fabs(sxx[i]));
+  }
+  ASSERT_GT(nclamp, 0);
+  // 100 steps of 1e-7 s at 1 m/s against lead: strains of order v / c = 1e-3
+  // at the interface, the deviatoric stress of order G v / c = 5 MPa
+  EXPECT_GT(clamp_strain, 1e-5);
+  EXPECT_GT(clamp_stress, 1e5);
+  ::testing::Test::RecordProperty("clamp_largest_strain", as_text(clamp_strain));
+  ::testing::Test::RecordProperty("clamp_largest_sxx", as_text(clamp_stress));
+}

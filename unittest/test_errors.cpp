@@ -111,6 +111,9 @@ TEST(BadInput, FixKeywords)
   expect_error(scene, "fix int all sphgran/integrate check 0", "check must be >= 1");
   expect_error(scene, "fix int all sphgran/integrate cfl", "keyword cfl needs a value");
   expect_error(scene, "fix int all sphgran/integrate colour 1", "Unknown fix sphgran/integrate keyword: colour");
+  expect_error(with(scene, {"group one id 1", "group rest subtract all one",
+                            "fix int1 one sphgran/integrate", "fix int2 rest sphgran/integrate"}),
+               "run 0", "sphgran/integrate: use one of them");
 }
 
 TEST(BadInput, ContactWallAndCyclic)

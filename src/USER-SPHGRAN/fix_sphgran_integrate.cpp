@@ -9,6 +9,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "modify.h"
 #include "pair_sphgran_elastic.h"
 #include "update.h"
 
@@ -73,6 +74,9 @@ void FixSPHGranIntegrate::init()
   if (!pair)
     error->all(FLERR, "Fix sphgran/integrate requires pair_style sphgran/elastic (alone or in "
                       "pair_style hybrid)");
+  if (modify->get_fix_by_style("^sphgran/integrate").size() > 1)
+    error->all(FLERR, "Fix sphgran/integrate: use one of them; its group moves and every "
+                      "particle's density, stress and energy evolve");
   reset_dt();
 
   // the force evaluation of the setup sees the velocities as they are
@@ -115,7 +119,10 @@ void FixSPHGranIntegrate::initial_integrate(int /*vflag*/)
   double **xsph = pair->xsph_correction;
   const int nlocal = atom->nlocal;
 
+  // every particle's state evolves (a clamp outside the group carries
+  // stress); only the group moves
   for (int i = 0; i < nlocal; i++) {
+    esph[i] += dtf * desph[i];
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / rmass[i];
     for (int d = 0; d < 2; d++) {
@@ -123,9 +130,8 @@ void FixSPHGranIntegrate::initial_integrate(int /*vflag*/)
       vest[i][d] = v[i][d] + dtfm * f[i][d];
       x[i][d] += dtv * (v[i][d] + xsph[i][d]);
     }
-    esph[i] += dtf * desph[i];
   }
-  pair->advance_state_in_next_compute(dtv, groupbit);
+  pair->advance_state_in_next_compute(dtv);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -139,13 +145,13 @@ void FixSPHGranIntegrate::final_integrate()
   const int nlocal = atom->nlocal;
 
   for (int i = 0; i < nlocal; i++) {
+    esph[i] += dtf * desph[i];
     if (!(mask[i] & groupbit)) continue;
     const double dtfm = dtf / rmass[i];
     v[i][0] += dtfm * f[i][0];
     v[i][1] += dtfm * f[i][1];
-    esph[i] += dtf * desph[i];
   }
-  pair->advance_state_in_next_compute(0.0, 0);
+  pair->advance_state_in_next_compute(0.0);
 
   if (update->ntimestep % check_every == 0) check_state();
 }

@@ -84,7 +84,7 @@ double *material_field(Material &m, int index)
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
     spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr),
-    colour(nullptr), comm_stage(STAGE_GRADIENTS), state_dt(0.0), state_groupbit(0), colour_flag(0),
+    colour(nullptr), comm_stage(STAGE_GRADIENTS), state_dt(0.0), colour_flag(0),
     ntypes_plus_one(0)
 {
   restartinfo = 1;
@@ -626,7 +626,6 @@ void PairSPHGranElastic::update_particles()
 {
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
-  const int *mask = atom->mask;
   double *rho = atom->rho;
   const double *esph = atom->esph;
   double *drho = atom->drho;
@@ -666,7 +665,7 @@ void PairSPHGranElastic::update_particles()
       colour[i].gradient_x = si[COLOUR_X];
       colour[i].gradient_y = si[COLOUR_Y];
     }
-    if (state_dt > 0.0 && (mask[i] & state_groupbit)) {
+    if (state_dt > 0.0) {
       rho[i] += state_dt * si[DRHO];
       s[AtomVecSPHGran::XX] += state_dt * rate(0, 0);
       s[AtomVecSPHGran::YY] += state_dt * rate(1, 1);

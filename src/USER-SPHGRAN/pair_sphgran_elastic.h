@@ -50,13 +50,9 @@ class PairSPHGranElastic : public Pair {
   double **xsph_correction;
   double max_signal_speed;
   double min_smoothing_length() const;
-  // rho and s of the atoms in groupbit advance by dt in the next compute(),
-  // from the rates of its first pass; dt = 0 evaluates the state as it is.
-  void advance_state_in_next_compute(double dt, int groupbit)
-  {
-    state_dt = dt;
-    state_groupbit = groupbit;
-  }
+  // rho and s of every owned atom advance by dt in the next compute(), from
+  // the rates of its first pass; dt = 0 evaluates the state as it is.
+  void advance_state_in_next_compute(double dt) { state_dt = dt; }
   const SPHGRAN::Material &material(int type) const { return materials[type]; }
 
   // For the contact styles. The colour function (Eq. 37) and its gradient
@@ -120,7 +116,6 @@ class PairSPHGranElastic : public Pair {
 
   int comm_stage;
   double state_dt;
-  int state_groupbit;
   int colour_flag;
   Colour *colour;
   // the layout of stress_terms that the accessors above rely on
