@@ -43,7 +43,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)), interior(1),
     law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
     stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0),
-    contacts_step(-1)
+    contacts_step(-1), foreign_pairs_stale(1)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -159,6 +159,7 @@ void FixSPHGranContact::init()
                                                        : NeighConst::REQ_NEWTON_OFF);
   req->set_cutoff(cut);
   detect_now = 1;
+  foreign_pairs_stale = 1;
 }
 
 void FixSPHGranContact::init_list(int /*id*/, NeighList *ptr)
@@ -478,7 +479,9 @@ inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, doubl
 
 void FixSPHGranContact::post_force_colour()
 {
-  if (neighbor->ago == 0 || (int) foreign_first.size() != list->inum + 1) build_foreign_pairs();
+  // collective (it communicates): every rank builds at the same steps
+  if (neighbor->ago == 0 || foreign_pairs_stale) build_foreign_pairs();
+  foreign_pairs_stale = 0;
   if (update->setupflag) reference_colours();
 
   double **f = atom->f;

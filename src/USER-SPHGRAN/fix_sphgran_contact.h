@@ -91,6 +91,7 @@ class FixSPHGranContact : public Fix {
   std::vector<int> foreign_first, foreign_j;
   int comm_mode;
   bigint contacts_step;    // the step the colour law's contacts were recorded for
+  int foreign_pairs_stale;    // set by init(): the pairs are built at the next post_force
   std::vector<double> stage_r_squared, stage_inv_h, stage_alpha_d, stage_w, stage_dw_over_r;
 
   void detect_boundary();
