@@ -98,7 +98,8 @@ def packing_rows(lmp, sizes, calibration):
         stage(os.path.join(TOP, "examples/jamming-dem/in.jamming-dem"), dem, jamming=jam)
         for name in ("dem-stiffness.19.include", "restitution.19.include"):
             shutil.copy(os.path.join(calibration, name), dem)
-        subprocess.run(two + ["-in", "in.jamming-dem", "-log", "log.lammps", "-screen", "none"] + scene, cwd=dem,
+        subprocess.run(two + ["-in", "in.jamming-dem", "-var", "P", "19", "-log", "log.lammps", "-screen", "none"]
+                       + scene, cwd=dem,
                        check=True, env=env, stdout=subprocess.DEVNULL)
         log = open(os.path.join(dem, "log.lammps")).read()
         loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log)[-1]

@@ -15,5 +15,11 @@ py=/usr/bin/python3
 $py "$top/bench/run_throughput.py" "$top/build-peers/lmp"
 $py "$top/bench/run_scaling.py" "$top/build-peers/lmp" --sizes 32 128 382
 $py "$top/bench/stability.py" "$top/build-peers/lmp" "$top/bench" --dem "$top/out/jamming-dem"
-$py "$top/bench/accuracy.py" "$top/build-peers/lmp" "$top/bench" --dem-calibration "$top/out/jamming-dem"
+# the accuracy chart's DEM points use a twin calibrated on 19-particle disks
+calibration=$top/build-peers/calibration-19
+mkdir -p "$calibration"
+(cd "$calibration" && runs=$top/out && source "$top/tools/jamming_stage.sh" &&
+  stage_decks jamming-dem in.calibrate in.restitution &&
+  calibrate_twin "$top/build-peers/lmp" 19 0.75 colour > /dev/null)
+$py "$top/bench/accuracy.py" "$top/build-peers/lmp" "$top/bench" --dem-calibration "$calibration"
 echo "bench: results in $top/bench (README.md explains them)"
