@@ -449,12 +449,7 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
     restarted = state_of(lmp, fields);
   }
   EXPECT_GT(touching, 0.0);    // the comparison covers contact
-  const double diff = relative_difference(continued, restarted);
-  EXPECT_LT(diff, 1e-12);
-  ::testing::Test::RecordProperty("restart_relative_difference", as_text(diff));
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me == 0) std::remove(file.c_str());
+  expect_restart_continues(continued, restarted, file);
 }
 
 // The cyclic waveform drives a wall through a variable and continues across

@@ -84,10 +84,5 @@ TEST(Restart, ContinuesAsIfNotStopped)
               "run 50"});
     restarted = state_of(lmp);
   }
-  const double diff = relative_difference(continued, restarted);
-  EXPECT_LT(diff, 1e-12);
-  ::testing::Test::RecordProperty("restart_relative_difference", as_text(diff));
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me == 0) std::remove(file.c_str());
+  expect_restart_continues(continued, restarted, file);
 }
