@@ -4,6 +4,7 @@
 #include "lead_material.h"
 #include "sphgran_kernel.h"
 
+#include "error.h"
 #include "fix.h"
 #include "modify.h"
 
@@ -421,6 +422,26 @@ TEST(Collision, OneRankAndTwoRanksAgree)
   for (const char *normal : {"average", "central", "colour"})
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, std::string("normal ") + normal),
                                  normal);
+}
+
+// Disks created on top of each other get a WARNING at their first run;
+// disks that merely touch do not.
+TEST(Contact, OverlappingDisksAreWarnedAbout)
+{
+  const double dp = ring_spacing(61, RADIUS);
+  for (double overlap : {0.15, 1.5}) {
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "create_atoms 0 single " + std::to_string(2.0 * RADIUS - overlap * dp) +
+                  " 0 0 mol disk 2 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
+    const int before = lmp.lmp->error->get_numwarn();
+    lmp.cmd("run 0");
+    EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
+    lmp.cmd("run 0");    // once: not again at the next run
+    EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
+  }
 }
 
 // Two disks in contact continue across a restart file as if the run had

@@ -375,7 +375,7 @@ void FixSPHGranContact::build_foreign_pairs()
    positions at that time
 ------------------------------------------------------------------------- */
 
-void FixSPHGranContact::reference_colours()
+bool FixSPHGranContact::reference_colours()
 {
   constexpr int NSAMPLE = 180;
   tagint local_max = 0, ndisks = 0;
@@ -389,7 +389,7 @@ void FixSPHGranContact::reference_colours()
   for (int i = 0; i < atom->nlocal; i++)
     if (reference_slope[atom->molecule[i]] <= 0.0) local_missing = 1;
   MPI_Allreduce(&local_missing, &missing, 1, MPI_INT, MPI_MAX, world);
-  if (!missing) return;
+  if (!missing) return false;
 
   const std::vector<double> centres = disk_centres();
   std::vector<double> local(2 * (ndisks + 1), 0.0), sums(2 * (ndisks + 1), 0.0);
@@ -435,6 +435,7 @@ void FixSPHGranContact::reference_colours()
                "not within the kernel support of a circle of its area around its centre); "
                "check that each molecule is one compact disk with consistent image flags",
                any_unresolved);
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -482,7 +483,10 @@ void FixSPHGranContact::post_force_colour()
   // collective (it communicates): every rank builds at the same steps
   if (neighbor->ago == 0 || foreign_pairs_stale) build_foreign_pairs();
   foreign_pairs_stale = 0;
-  if (update->setupflag) reference_colours();
+  // disks created inside each other are worth a warning at their first run
+  const bool first_run = update->setupflag && reference_colours();
+  double deepest_start = 0.0;
+  tagint deepest_pair[2] = {0, 0};
 
   double **f = atom->f;
   const tagint *tag = atom->tag;
@@ -548,6 +552,11 @@ void FixSPHGranContact::post_force_colour()
           0.5 * (d_i + pair->particle_spacing(jtype)));
       const double traction = contact_traction(depth, rate / ref.slope, penalty);
       deepest = std::max(deepest, depth / d_i);
+      if (first_run && depth / d_i > deepest_start) {
+        deepest_start = depth / d_i;
+        deepest_pair[0] = pi.molecule;
+        deepest_pair[1] = disk;
+      }
       if (traction <= 0.0) continue;
       if (nactive == NSLOT)
         error->one(FLERR,
@@ -560,6 +569,7 @@ void FixSPHGranContact::post_force_colour()
                                    pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
     }
   }
+  if (first_run) warn_overlapping_disks(deepest_start, deepest_pair);
   comm_mode = 1;
   comm->forward_comm(this, 2 * NSLOT);
 
@@ -593,6 +603,31 @@ void FixSPHGranContact::post_force_colour()
   stats[1] = nboundary;
   stats[2] = deepest;
   stats[3] = couple;
+}
+
+/* ----------------------------------------------------------------------
+   a WARNING, once, when the first run starts with a particle more than
+   OVERLAP_WARNING d0 inside another disk (disks created on top of each
+   other); collective
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::warn_overlapping_disks(double deepest_start, const tagint *disks)
+{
+  constexpr double OVERLAP_WARNING = 0.5;
+  struct {
+    double depth;
+    int rank;
+  } mine = {deepest_start, comm->me}, worst;
+  MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (worst.depth <= OVERLAP_WARNING) return;
+  tagint pair_ids[2] = {disks[0], disks[1]};
+  MPI_Bcast(pair_ids, 2, MPI_LMP_TAGINT, worst.rank, world);
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Fix sphgran/contact: disks {} and {} start {:.2f} d0 inside each other "
+                   "(a particle of one is that deep in the other's outline); check the "
+                   "create_atoms positions or the data file",
+                   pair_ids[0], pair_ids[1], worst.depth);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -101,7 +101,8 @@ class FixSPHGranContact : public Fix {
   void build_foreign_pairs();
   bool colour_pair_force(int i, int j, double &fx, double &fy) const;
   void record_colour_contacts();
-  void reference_colours();
+  bool reference_colours();
+  void warn_overlapping_disks(double deepest_start, const tagint *disks);
 };
 
 }    // namespace LAMMPS_NS
