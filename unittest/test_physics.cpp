@@ -339,14 +339,17 @@ TEST(ContactLaw, HalfPlaneColourOfAFlatBody)
 }
 
 // The colour law's penetration and force coefficient (sphgran_contact.h):
-// zero at the reference colour, the field's excess over its slope inside;
+// zero at the reference colour, the field's excess over its slope inside,
+// shifted by half the difference of the particle diameters;
 // c = share A V W(d0) t / s.
 TEST(ContactLaw, ColourPenetrationAndCoefficient)
 {
-  const SPHGRAN::ColourReference ref = {0.24, 400.0};
-  EXPECT_EQ(SPHGRAN::colour_penetration(0.24, ref), 0.0);
-  EXPECT_NEAR(SPHGRAN::colour_penetration(0.28, ref), 1e-4, 1e-16);
-  EXPECT_LT(SPHGRAN::colour_penetration(0.2, ref), 0.0);
+  const SPHGRAN::ColourReference ref = {0.24, 400.0, 6e-4};
+  EXPECT_EQ(SPHGRAN::colour_penetration(0.24, ref, 6e-4), 0.0);
+  EXPECT_NEAR(SPHGRAN::colour_penetration(0.28, ref, 6e-4), 1e-4, 1e-16);
+  EXPECT_LT(SPHGRAN::colour_penetration(0.2, ref, 6e-4), 0.0);
+  // a particle 1.4 times larger touches 0.2 x 6e-4 m earlier
+  EXPECT_NEAR(SPHGRAN::colour_penetration(0.24, ref, 8.4e-4), 1.2e-4, 1e-16);
   // traction 2e8 Pa, A = 6e-4 m, V = 4e-7 m^2, W(d0) = 2.5e5 1/m^2, half of it
   EXPECT_NEAR(SPHGRAN::colour_force_coefficient(2e8, 6e-4, 4e-7, 2.5e5, 0.5, ref),
               0.5 * 2e8 * 6e-4 * 4e-7 * 2.5e5 / 400.0, 1e-9);

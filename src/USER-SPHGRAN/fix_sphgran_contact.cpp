@@ -146,7 +146,9 @@ void FixSPHGranContact::init()
   double cut = 0.0;
   for (int a = 1; a < ntp1; a++)
     for (int b = 1; b < ntp1; b++) {
-      const double d = law == COLOUR ? pair->kernel(a, b).support()
+      // the colour law sees each body's colour with that body's own kernel
+      const double d = law == COLOUR ? std::max(pair->kernel(a, a).support(),
+                                                pair->kernel(b, b).support())
                                      : contact_distance(pair->particle_spacing(a),
                                                         pair->particle_spacing(b));
       detection_sq[a * ntp1 + b] = d * d;
@@ -319,11 +321,11 @@ void FixSPHGranContact::post_force_normal()
 /* ----------------------------------------------------------------------
    the pairs of the full list between particles of different disks that the
    colour law can act on until the next build, each particle's sorted by
-   disk. A particle can only be inside another disk (p > 0) if a particle of
-   that disk is within 1.5 d0 (the colour of a body at 1.5 d0 from its
-   nearest particle is 0.12 in the flat limit, below the 0.19-0.26 of
-   its outline); atoms that move at most skin/2 between builds keep any pair
-   farther than 1.5 d0 + skin out of that range. Such "candidates" sum their
+   disk. A particle i can only be inside another disk (p > 0) if a particle
+   j of that disk is within d_i/2 + d_j (1.5 d0 for equal particles: the
+   colour of a body at 1.5 d0 from its nearest particle is 0.12 in the flat
+   limit, below the 0.19-0.26 of its outline); atoms that move at most
+   skin/2 between builds keep any pair farther than that + skin out of it. Such "candidates" sum their
    colours; a pair is kept if either side is one.
 ------------------------------------------------------------------------- */
 
@@ -336,12 +338,13 @@ void FixSPHGranContact::build_foreign_pairs()
   const double skin = neighbor->skin;
   for (int ii = 0; ii < inum; ii++) {
     const int i = list->ilist[ii];
-    const double reach = 1.5 * pair->particle_spacing(type[i]) + skin;
+    const double half_i = 0.5 * pair->particle_spacing(type[i]) + skin;
     const int *jlist = list->firstneigh[i];
     candidate[i] = 0.0;
     for (int jj = 0; jj < list->numneigh[i] && candidate[i] == 0.0; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (molecule[j] == molecule[i]) continue;
+      const double reach = half_i + pair->particle_spacing(type[j]);
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
       if (dx * dx + dy * dy < reach * reach) candidate[i] = 1.0;
     }
@@ -369,8 +372,9 @@ void FixSPHGranContact::build_foreign_pairs()
 }
 
 /* ----------------------------------------------------------------------
-   each disk's colour and its radial slope at d0/2 outside its outline
-   (radius R = sqrt(sum V / pi)), averaged over NSAMPLE directions; computed
+   each disk's colour and its radial slope at d/2 outside its outline
+   (radius R = sqrt(sum V / pi), d its mean particle spacing), averaged over
+   NSAMPLE directions; computed
    for disks that have none yet (a restart file brings them), from the
    positions at that time
 ------------------------------------------------------------------------- */
@@ -384,6 +388,7 @@ bool FixSPHGranContact::reference_colours()
   if ((tagint) reference_colour.size() < ndisks + 1) {
     reference_colour.resize(ndisks + 1, 0.0);
     reference_slope.resize(ndisks + 1, 0.0);
+    reference_diameter.resize(ndisks + 1, 0.0);
   }
   int local_missing = 0, missing = 0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -392,11 +397,21 @@ bool FixSPHGranContact::reference_colours()
   if (!missing) return false;
 
   const std::vector<double> centres = disk_centres();
-  std::vector<double> local(2 * (ndisks + 1), 0.0), sums(2 * (ndisks + 1), 0.0);
-  for (int i = 0; i < atom->nlocal; i++) local[2 * atom->molecule[i]] += pair->volume(i);
+  // per disk: area, and the sum and count of its particle spacings
+  std::vector<double> local(3 * (ndisks + 1), 0.0), sums(3 * (ndisks + 1), 0.0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *disk = &local[3 * atom->molecule[i]];
+    disk[0] += pair->volume(i);
+    disk[1] += pair->particle_spacing(atom->type[i]);
+    disk[2] += 1.0;
+  }
   MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
-  std::vector<double> sample_radius(ndisks + 1, 0.0);
-  for (tagint d = 1; d <= ndisks; d++) sample_radius[d] = std::sqrt(sums[2 * d] / MY_PI);
+  std::vector<double> sample_radius(ndisks + 1, 0.0), diameter(ndisks + 1, 0.0);
+  for (tagint d = 1; d <= ndisks; d++) {
+    if (sums[3 * d + 2] == 0.0) continue;
+    diameter[d] = sums[3 * d + 1] / sums[3 * d + 2];
+    sample_radius[d] = std::sqrt(sums[3 * d] / MY_PI) + 0.5 * diameter[d];
+  }
 
   std::fill(local.begin(), local.end(), 0.0);
   std::vector<Vec2> directions(NSAMPLE);
@@ -407,7 +422,7 @@ bool FixSPHGranContact::reference_colours()
     const tagint disk = atom->molecule[i];
     if (reference_slope[disk] > 0.0) continue;
     const CubicSpline2D &kernel = pair->kernel(atom->type[i], atom->type[i]);
-    const double radius = sample_radius[disk] + 0.5 * pair->particle_spacing(atom->type[i]);
+    const double radius = sample_radius[disk];
     double unwrapped[3];
     domain->unmap(x[i], atom->image[i], unwrapped);
     for (const Vec2 &direction : directions) {
@@ -415,15 +430,16 @@ bool FixSPHGranContact::reference_colours()
                            centres[3 * disk + 1] + radius * direction.y - unwrapped[1]};
       const double r = std::sqrt(dot(offset, offset));
       if (r >= kernel.support() || r <= 0.0) continue;
-      local[2 * disk] += pair->volume(i) * kernel.value(r);
-      local[2 * disk + 1] -= pair->volume(i) * kernel.derivative(r) * dot(direction, offset) / r;
+      local[3 * disk] += pair->volume(i) * kernel.value(r);
+      local[3 * disk + 1] -= pair->volume(i) * kernel.derivative(r) * dot(direction, offset) / r;
     }
   }
   MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
   for (tagint d = 1; d <= ndisks; d++)
-    if (reference_slope[d] <= 0.0 && sums[2 * d + 1] > 0.0) {
-      reference_colour[d] = sums[2 * d] / NSAMPLE;
-      reference_slope[d] = sums[2 * d + 1] / NSAMPLE;
+    if (reference_slope[d] <= 0.0 && sums[3 * d + 1] > 0.0) {
+      reference_colour[d] = sums[3 * d] / NSAMPLE;
+      reference_slope[d] = sums[3 * d + 1] / NSAMPLE;
+      reference_diameter[d] = diameter[d];
     }
   tagint unresolved = 0, any_unresolved = 0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -455,13 +471,19 @@ inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, doubl
   };
   const double c_i = coefficient(i, pj.molecule), c_j = coefficient(j, pi.molecule);
   if (c_i == 0.0 && c_j == 0.0) return false;
+  // i's energy in B's colour takes B's kernel, j's in A's colour A's
   const double rx = pi.x - pj.x, ry = pi.y - pj.y;
-  const double rsq = rx * rx + ry * ry;
-  const CubicSpline2D &kernel = pair->kernel(pi.type, pj.type);
-  if (rsq >= kernel.support() * kernel.support()) return false;
-  double w, dw_over_r;
-  kernel.evaluate(std::sqrt(rsq), w, dw_over_r);
-  const double scale = -(c_i * pj.volume + c_j * pi.volume) * dw_over_r;
+  const double r = std::sqrt(rx * rx + ry * ry);
+  double w, dw_b = 0.0, dw_a = 0.0, scale;
+  if (pi.type == pj.type) {    // one kernel: one evaluation
+    pair->kernel(pi.type, pi.type).evaluate(r, w, dw_b);
+    scale = -(c_i * pj.volume + c_j * pi.volume) * dw_b;
+  } else {
+    if (c_i != 0.0) pair->kernel(pj.type, pj.type).evaluate(r, w, dw_b);
+    if (c_j != 0.0) pair->kernel(pi.type, pi.type).evaluate(r, w, dw_a);
+    scale = -(c_i * pj.volume * dw_b + c_j * pi.volume * dw_a);
+  }
+  if (scale == 0.0) return false;    // beyond both supports
   fx = scale * rx;    // along x_i - x_j
   fy = scale * ry;
   return true;
@@ -512,7 +534,7 @@ void FixSPHGranContact::post_force_colour()
     stage_dw_over_r.resize(count);
     for (int p = 0; p < count; p++) {
       const auto &pj = pair->particle(foreign_j[first + p]);
-      const CubicSpline2D &kernel = pair->kernel(pi.type, pj.type);
+      const CubicSpline2D &kernel = pair->kernel(pj.type, pj.type);    // B's colour
       const double dx = pi.x - pj.x, dy = pi.y - pj.y;
       stage_r_squared[p] = dx * dx + dy * dy;
       stage_inv_h[p] = kernel.inv_h;
@@ -542,8 +564,9 @@ void FixSPHGranContact::post_force_colour()
       }
       run = p;
       if (nearest < 0) continue;
-      const ColourReference ref = {reference_colour[disk], reference_slope[disk]};
-      const double depth = colour_penetration(colour, ref);
+      const ColourReference ref = {reference_colour[disk], reference_slope[disk],
+                                   reference_diameter[disk]};
+      const double depth = colour_penetration(colour, ref, d_i);
       if (depth <= 0.0) continue;
       const int jtype = pair->particle(nearest).type;
       const PenaltyParameters penalty = penalty_parameters(
@@ -670,12 +693,13 @@ void FixSPHGranContact::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
   const int n = (int) reference_colour.size();
-  const int size = (1 + 2 * n) * (int) sizeof(double);
+  const int size = (1 + 3 * n) * (int) sizeof(double);
   fwrite(&size, sizeof(int), 1, fp);
   const double count = n;
   fwrite(&count, sizeof(double), 1, fp);
   fwrite(reference_colour.data(), sizeof(double), n, fp);
   fwrite(reference_slope.data(), sizeof(double), n, fp);
+  fwrite(reference_diameter.data(), sizeof(double), n, fp);
 }
 
 void FixSPHGranContact::restart(char *buf)
@@ -684,6 +708,7 @@ void FixSPHGranContact::restart(char *buf)
   const int n = (int) values[0];
   reference_colour.assign(values + 1, values + 1 + n);
   reference_slope.assign(values + 1 + n, values + 1 + 2 * n);
+  reference_diameter.assign(values + 1 + 2 * n, values + 1 + 3 * n);
 }
 
 /* ----------------------------------------------------------------------

@@ -80,12 +80,12 @@ class FixSPHGranContact : public Fix {
   int detect_now;
 
   // colour law (sphgran_contact.h): per disk (index = molecule ID) its
-  // colour at d0/2 outside its outline; per atom, up to NSLOT (disk ID,
-  // force coefficient c) of the disks it is inside; the pairs of the full
-  // neighbour list between different disks that can touch before the next
-  // build (build_foreign_pairs)
+  // colour, slope and particle diameter d at d/2 outside its outline; per
+  // atom, up to NSLOT (disk ID, force coefficient c) of the disks it is
+  // inside; the pairs of the full neighbour list between different disks
+  // that can touch before the next build (build_foreign_pairs)
   static constexpr int NSLOT = 4;
-  std::vector<double> reference_colour, reference_slope;
+  std::vector<double> reference_colour, reference_slope, reference_diameter;
   double **slots;
   double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;

@@ -244,11 +244,11 @@ void FixSPHGranWall::post_force(int /*vflag*/)
         push = traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * s);
       } else {
         if (s >= 0.5 * d0) continue;    // the colour falls with s: no penetration beyond d0/2
-        const ColourReference ref = {half_plane.colour(0.5 * d0 * kernel.inv_h),
-                                     half_plane.line_density(0.5 * d0 * kernel.inv_h) *
-                                         kernel.inv_h};
+        const ColourReference ref = {
+            half_plane.colour(0.5 * d0 * kernel.inv_h),
+            half_plane.line_density(0.5 * d0 * kernel.inv_h) * kernel.inv_h, d0};
         const double slope = half_plane.line_density(s * kernel.inv_h) * kernel.inv_h;
-        const double depth = colour_penetration(half_plane.colour(s * kernel.inv_h), ref);
+        const double depth = colour_penetration(half_plane.colour(s * kernel.inv_h), ref, d0);
         const double traction = contact_traction(depth, approach * slope / ref.slope, penalty);
         if (traction <= 0.0) continue;
         push = colour_force_coefficient(traction, area_factor * d0, pair->volume(i),

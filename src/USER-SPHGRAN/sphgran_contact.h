@@ -169,13 +169,17 @@ inline double contact_traction(double penetration_depth, double rate, const Pena
 // carry the Eq. 36 traction once; a wall (a rigid flat body, whose colour is
 // HalfPlaneColour2D) has no particles and carries it whole.
 struct ColourReference {
-  double colour = 0.0;    // psi0: the body's colour at d0/2 outside its outline
-  double slope = 0.0;     // s: -d psi / d n there, 1/length
+  double colour = 0.0;      // psi0: the body's colour at d/2 outside its outline
+  double slope = 0.0;       // s: -d psi / d n there, 1/length
+  double diameter = 0.0;    // d: the particle diameter psi0 was taken for
 };
 
-inline double colour_penetration(double colour, const ColourReference &ref)
+// The penetration of a particle of diameter d_i: its surface touches the
+// outline where its centre is d_i/2 outside it, (d_i - d)/2 beyond the
+// reference point (to first order in the slope; disks of other sizes).
+inline double colour_penetration(double colour, const ColourReference &ref, double d_i)
 {
-  return (colour - ref.colour) / ref.slope;
+  return (colour - ref.colour) / ref.slope + 0.5 * (d_i - ref.diameter);
 }
 
 // c_iB (or, with share 1, the wall's) from the traction: the coefficient of
