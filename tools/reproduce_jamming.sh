@@ -5,8 +5,8 @@
 # follows a different path on another rank count) and, on the same rank
 # count, the same output file; 1 and 2 ranks give the same curves within
 # plotting accuracy (1% of each observable's range), for SPH and the DEM twin.
-# The paper's contact normal: with the default central one, disks of 7
-# particles are too small to jam (README, "The paper's contact normal").
+# The default colour contact law (with it 7-particle disks jam; SPH on 1
+# and 2 ranks gives identical series).
 #   tools/reproduce_jamming.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)

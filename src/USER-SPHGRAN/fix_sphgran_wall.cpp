@@ -229,11 +229,13 @@ void FixSPHGranWall::post_force(int /*vflag*/)
       if (!active[k]) continue;
       const Vec2 n_w = inward[k];
       const double s = (x[i][k / 2] - position[k]) * inward_sign(k);    // distance inside
+      // both laws: the outline reaches the wall at s = d0/2 (the colour
+      // falls with s, so no penetration beyond)
+      if (s >= 0.5 * d0) continue;
       const Vec2 v_i = {vest[i][0], vest[i][1]};
       const double approach = speed[k] * inward_sign(k) - dot(v_i, n_w);
       double push = 0.0;
       if (mirror) {
-        if (s >= 0.5 * d0) continue;
         const Vec2 r_mirror = {-2.0 * s * n_w.x, -2.0 * s * n_w.y};
         const Vec2 n_av = {-n_w.x, -n_w.y};
         const Vec2 v_mirror = {v_i.x + 2.0 * approach * n_w.x, v_i.y + 2.0 * approach * n_w.y};
@@ -243,7 +245,6 @@ void FixSPHGranWall::post_force(int /*vflag*/)
         if (traction <= 0.0) continue;
         push = traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * s);
       } else {
-        if (s >= 0.5 * d0) continue;    // the colour falls with s: no penetration beyond d0/2
         const ColourReference ref = {
             half_plane.colour(0.5 * d0 * kernel.inv_h),
             half_plane.line_density(0.5 * d0 * kernel.inv_h) * kernel.inv_h, d0};
