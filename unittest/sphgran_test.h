@@ -136,12 +136,18 @@ inline void broadcast(State &s, int root)
   }
 }
 
-// dp of a ring disk of N = 1 + 3K(K+1) particles and radius R
-inline double ring_spacing(int particles, double radius)
+// K, the outer ring of a ring disk of N = 1 + 3K(K+1) particles (6K on it)
+inline int outer_ring(int particles)
 {
   int k = 0;
   while (1 + 3 * k * (k + 1) < particles) k++;
-  return radius / (k + 0.5);
+  return k;
+}
+
+// dp of such a disk of radius R
+inline double ring_spacing(int particles, double radius)
+{
+  return radius / (outer_ring(particles) + 0.5);
 }
 
 // A box with lead disks of the paper's radius made of `particles` SPH particles.

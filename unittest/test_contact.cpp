@@ -93,8 +93,7 @@ TEST(Boundary, OuterRingOfARestingDisk)
     const auto flag = fix_column(lmp, "contact", 0);
     const auto nx = fix_column(lmp, "contact", 1), ny = fix_column(lmp, "contact", 2);
     const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
-    int rings = 0;
-    while (1 + 3 * rings * (rings + 1) < particles) rings++;
+    const int rings = outer_ring(particles);
     const int first_outer = 1 + 3 * (rings - 1) * rings;    // index of the outer ring's first particle
     double worst_angle = 0.0;
     for (int i = 0; i < particles; i++) {
@@ -261,7 +260,7 @@ struct RestingPair {
   double fx, fy, torque_a, torque_b, couple;
 };
 
-RestingPair resting_pair(int particles, double distance, double turn, const std::string &options)
+RestingPair resting_pair(int particles, double distance, double turn)
 {
   Lammps lmp;
   lmp.cmds(disk_scene(particles, ""));
@@ -269,17 +268,9 @@ RestingPair resting_pair(int particles, double distance, double turn, const std:
             "create_atoms 0 single " + std::to_string(distance) + " 0 0 mol disk 2 rotate " +
                 std::to_string(turn) + " 0 0 1",
             "group a molecule 1", "group b molecule 2", "fix int all sphgran/integrate",
-            "fix contact all sphgran/contact " + options,
-            "run 0"});
+            "fix contact all sphgran/contact", "run 0"});
   return {lmp.equal("fcm(b,x)"), lmp.equal("fcm(b,y)"), lmp.equal("torque(a,z)"),
           lmp.equal("torque(b,z)"), lmp.equal("f_contact[4]")};
-}
-
-int outer_ring(int particles)
-{
-  int rings = 0;
-  while (1 + 3 * rings * (rings + 1) < particles) rings++;
-  return rings;
 }
 
 }    // namespace
@@ -301,7 +292,7 @@ TEST(Contact, ColourLawRegistrationScan)
       double worst_ratio = 0.0, worst_torque = 0.0, worst_couple = 0.0;
       for (int k = 0; k < 12; k++) {
         const RestingPair p =
-            resting_pair(particles, 2.0 * RADIUS - overlap * dp, rim_spacing * k / 12.0, "");
+            resting_pair(particles, 2.0 * RADIUS - overlap * dp, rim_spacing * k / 12.0);
         normal_force.push_back(p.fx);
         worst_ratio = std::max(worst_ratio, std::fabs(p.fy) / p.fx);
         worst_torque = std::max({worst_torque, std::fabs(p.torque_a) / (p.fx * RADIUS),
@@ -339,9 +330,9 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
     const double dp = ring_spacing(particles, RADIUS);
     const double rim_spacing = 60.0 / outer_ring(particles);
     for (double turn : {0.0, 0.5 * rim_spacing}) {
-      EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, "").fx, 0.0)
+      EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn).fx, 0.0)
           << particles << " turn " << turn;
-      EXPECT_GT(resting_pair(particles, 2.0 * RADIUS - 0.05 * dp, turn, "").fx, 0.0)
+      EXPECT_GT(resting_pair(particles, 2.0 * RADIUS - 0.05 * dp, turn).fx, 0.0)
           << particles << " turn " << turn;
     }
   }
@@ -557,8 +548,7 @@ CentreErrors brazilian(int particles)
 {
   Lammps lmp;
   lmp.cmds(disk_scene(particles, "", 0.006));
-  int rings = 0;
-  while (1 + 3 * rings * (rings + 1) < particles) rings++;
+  const int rings = outer_ring(particles);
   const double dp = ring_spacing(particles, RADIUS), spacing = 60.0 / rings;
   const double turn = std::fmod(90.0 - spacing / 2.0, spacing);
   const double top = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
