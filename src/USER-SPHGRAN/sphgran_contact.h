@@ -150,17 +150,18 @@ inline double contact_traction(double penetration_depth, double rate, const Pena
 // a reading beyond the paper that keeps Eq. 36's penalty and Eq. 42's rate
 // but measures the penetration in the colour field of the other body instead
 // of along a normal). Particle i of disk A sees the colour of disk B,
-// psi_iB = sum over j in B of V_j W_ij (Eq. 37 restricted to B). psi_iB
-// equals B's reference value psi0_B where i's surface touches B's outline,
-// i.e. at R_B + d0/2 from B's centre, and grows inwards with slope s_B, so
-// p_iB = (psi_iB - psi0_B) / s_B is the penetration and
+// psi_iB = sum over j in B of V_j W_B(x_i - x_j) (Eq. 37 restricted to B,
+// with B's own kernel). psi_iB equals B's reference value psi0_B at
+// R_B + d_B/2 from B's centre and grows inwards with slope s_B, so
+// p_iB = (psi_iB - psi0_B) / s_B + (d_i - d_B)/2 is the penetration (i's
+// surface touches B's outline at R_B + d_i/2) and
 // dp_iB/dt = sum_j V_j grad_i W_ij . (v_i - v_j) / s_B its rate. Each
 // (particle, body) pair stores the energy U_iB = (1/2) (1/2) k_i p_iB^2 with
 // the Eq. 36 stiffness and k_i = A_i V_i W(d0) (the Eq. 43 weight of one
 // particle pair at the touching distance); the rate enters through the
 // traction t_iB = lambda_1 dp/dt + lambda_2 p (contact_traction). The pair
 // force on i from j,
-//   f_ij = -(c_iB V_j + c_jA V_i) grad_i W_ij,  c_iB = (1/2) k_i t_iB / s_B,
+//   f_ij = -(c_iB V_j grad_i W_B + c_jA V_i grad_i W_A),  c_iB = (1/2) k_i t_iB / s_B,
 // lies on the line of the particle centres (angular momentum exact), is
 // equal and opposite on j (linear momentum exact), and its elastic part is
 // the gradient of sum U (no energy gain). B's field is smooth along its
