@@ -42,6 +42,11 @@ set_tests_properties(contact_2_ranks PROPERTIES
 add_test(NAME jamming_decks_smoke
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_jamming)
 
+# the packing generator for other sizes, seeds and packing fractions, and its
+# ERROR where a packing fraction is out of reach
+add_test(NAME prepare_sweep
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/prepare_sweep.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/prepare_sweep)
+
 # same seed, same output; 1 and 2 ranks, the same curves (SPH and the DEM twin)
 add_test(NAME jamming_reproducible
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/reproduce_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_jamming)
