@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The contact's share of the step on the dense packing of bench/throughput
 # (392 disks x 61 particles, every disk pressing on six others): in.packing
-# with each contact law and in.packing-free (SPH alone), interleaved, REPEATS
+# with each contact law (colour-rim2: the colour law with rim_points 2) and in.packing-free (SPH alone), interleaved, REPEATS
 # runs of STEPS steps each on 1 rank; prints the median loop and Modify
 # times (fix sphgran/integrate, plus fix sphgran/contact where present) and
 # the contact's share, (Modify - Modify free) / loop.
@@ -11,12 +11,14 @@ lmp=$(realpath "$1")
 repeats=${2:-3}
 steps=${3:-200}
 cd "$(dirname "$0")/throughput"
-laws=(colour central average free)
+laws=(colour colour-rim2 central average free)
 declare -A loops modifies
 for ((r = 0; r < repeats; r++)); do
   for law in "${laws[@]}"; do
     if [ "$law" = free ]; then
       out=$("$lmp" -in in.packing-free -var steps "$steps" -log none)
+    elif [ "$law" = colour-rim2 ]; then
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal colour -var rim_points 2 -log none)
     else
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal "$law" -log none)
     fi

@@ -14,17 +14,19 @@ stage_decks() {
   done
 }
 
-# calibrate_twin LMP P SPEED NORMAL [calibrate_dem.py options]: in the jamming-dem run
-# folder, the stiffnesses (columns of one and two SPH disks) and the
-# restitution (a bounce at SPEED) of the DEM twin for disks of P particles
-# whose contact pair force has fix sphgran/contact normal NORMAL
+# calibrate_twin LMP P SPEED NORMAL RIM_POINTS [calibrate_dem.py options]: in the
+# jamming-dem run folder, the stiffnesses (columns of one and two SPH disks)
+# and the restitution (a bounce at SPEED) of the DEM twin for disks of P
+# particles whose contact pair force has fix sphgran/contact normal NORMAL
+# rim_points RIM_POINTS
 calibrate_twin() {
-  local lmp=$1 p=$2 speed=$3 normal=$4
-  shift 4
+  local lmp=$1 p=$2 speed=$3 normal=$4 rim_points=$5
+  shift 5
+  local contact=(-var normal "$normal" -var rim_points "$rim_points")
   for d in 1 2; do
-    "$lmp" -in in.calibrate -var P "$p" -var normal "$normal" -var disks $d -log "log.calibrate.$d" -screen none
+    "$lmp" -in in.calibrate -var P "$p" "${contact[@]}" -var disks $d -log "log.calibrate.$d" -screen none
   done
   /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" "$@"
-  "$lmp" -in in.restitution -var P "$p" -var normal "$normal" -var speed "$speed" -log log.restitution -screen none
+  "$lmp" -in in.restitution -var P "$p" "${contact[@]}" -var speed "$speed" -log log.restitution -screen none
   grep "^restitution:" log.restitution
 }

@@ -64,7 +64,7 @@ if unchanged "$stamp"; then
   echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
 else
   rm -f stamp dem-contacts.*.dump dem-disks.*.dump jamming-dem.dat
-  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal colour)" --figure "$out/dem-calibration.png"
+  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal colour)" "$(value_of rim_points 0)" --figure "$out/dem-calibration.png"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time|^onset"

@@ -21,7 +21,7 @@ rows=$(grep -cv '^#' jamming.dat)
 
 cd "$work/jamming-dem"
 stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-calibrate_twin "$lmp" 7 5 colour
+calibrate_twin "$lmp" 7 5 colour 0
 "$lmp" -in in.jamming-dem "${fast[@]}" -log log.lammps -screen none
 dem_rows=$(grep -cv '^#' jamming-dem.dat)
 [ "$dem_rows" -gt 10 ] || { echo "smoke_jamming: only $dem_rows rows in jamming-dem.dat" >&2; exit 1; }

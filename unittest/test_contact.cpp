@@ -251,6 +251,25 @@ TEST(Collision, ColourLawExertsNoCoupleAndDoesNotGear)
   }
 }
 
+// Oblique, the colour law with rim points: the contact still exerts no
+// couple and gains no energy; with the torque of the particles' sampling
+// gone, 61-particle disks leave spinning at R omega < 3% of the 1 m/s impact
+// speed (0.008-0.021 m/s; 0.11-0.37 without rim points). At 127 particles
+// 0.0002-0.0004 m/s at offsets 0.2 and 0.4 R and 0.030 at 0.6 R, recorded:
+// what spins the disks now is the SPH stress, which changes the total
+// angular momentum by 2% of L in either law (doc/fix_sphgran_contact.rst).
+TEST(Collision, RimPointsStopTheSpin)
+{
+  for (int particles : {61, 127})
+    for (double offset : {0.2, 0.4, 0.6}) {
+      const Oblique o = oblique_collision(particles, "colour rim_points 2", offset);
+      EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
+      EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
+      EXPECT_GT(o.restitution, 0.8) << particles << " " << offset;
+      if (particles == 61) EXPECT_LT(o.rim_speed, 0.03) << offset;
+    }
+}
+
 namespace {
 
 // two resting disks (the second turned by `turn` degrees), centres
@@ -260,7 +279,7 @@ struct RestingPair {
   double fx, fy, torque_a, torque_b, couple;
 };
 
-RestingPair resting_pair(int particles, double distance, double turn)
+RestingPair resting_pair(int particles, double distance, double turn, const std::string &options = "")
 {
   Lammps lmp;
   lmp.cmds(disk_scene(particles, ""));
@@ -268,7 +287,7 @@ RestingPair resting_pair(int particles, double distance, double turn)
             "create_atoms 0 single " + std::to_string(distance) + " 0 0 mol disk 2 rotate " +
                 std::to_string(turn) + " 0 0 1",
             "group a molecule 1", "group b molecule 2", "fix int all sphgran/integrate",
-            "fix contact all sphgran/contact", "run 0"});
+            "fix contact all sphgran/contact " + options, "run 0"});
   return {lmp.equal("fcm(b,x)"), lmp.equal("fcm(b,y)"), lmp.equal("torque(a,z)"),
           lmp.equal("torque(b,z)"), lmp.equal("f_contact[4]")};
 }
@@ -276,65 +295,72 @@ RestingPair resting_pair(int particles, double distance, double turn)
 }    // namespace
 
 // Two resting disks pressed together at 12 registrations across one rim
-// spacing: the colour law's force stays normal (|F_t| / F_n <= 0.02; the
+// spacing. The colour law's force stays normal (|F_t| / F_n <= 0.02; the
 // central law reaches 0.27-0.50), it is never zero at an overlap of 0.05 dp,
-// and the pair forces exert no couple. The torque about each disk's centre
-// is recorded: the force on one disk's discrete rim particles, each pushed
-// along the other disk's (smooth) field, does not pass exactly through its
-// own centre (doc/fix_sphgran_contact.rst).
+// and the pair forces exert no couple. On the particles alone, the force on
+// one disk's few loaded rim particles misses its centre (torque 0.027-0.032
+// F_n R) and F_n varies by -34%..+20% at 0.05 dp (0.8998 of the mean at 127
+// particles, 0.15 dp); with 2 rim points per rim spacing the torque is below
+// 0.01 F_n R and F_n within 10% of its mean (measured 0.0055 and 3.2% at
+// most; doc/fix_sphgran_contact.rst).
 TEST(Contact, ColourLawRegistrationScan)
 {
-  for (int particles : {61, 127}) {
-    const double dp = ring_spacing(particles, RADIUS);
-    const double rim_spacing = 60.0 / outer_ring(particles);
-    for (double overlap : {0.05, 0.15}) {
-      std::vector<double> normal_force;
-      double worst_ratio = 0.0, worst_torque = 0.0, worst_couple = 0.0;
-      for (int k = 0; k < 12; k++) {
-        const RestingPair p =
-            resting_pair(particles, 2.0 * RADIUS - overlap * dp, rim_spacing * k / 12.0);
-        normal_force.push_back(p.fx);
-        worst_ratio = std::max(worst_ratio, std::fabs(p.fy) / p.fx);
-        worst_torque = std::max({worst_torque, std::fabs(p.torque_a) / (p.fx * RADIUS),
-                                 std::fabs(p.torque_b) / (p.fx * RADIUS)});
-        worst_couple = std::max(worst_couple, std::fabs(p.couple) / (p.fx * dp));
-        EXPECT_GT(p.fx, 0.0) << particles << " particles, overlap " << overlap << ", turn " << k;
+  for (const std::string options : {"", "rim_points 2"})
+    for (int particles : {61, 127}) {
+      const double dp = ring_spacing(particles, RADIUS);
+      const double rim_spacing = 60.0 / outer_ring(particles);
+      for (double overlap : {0.05, 0.15}) {
+        std::vector<double> normal_force;
+        double worst_ratio = 0.0, worst_torque = 0.0, worst_couple = 0.0;
+        for (int k = 0; k < 12; k++) {
+          const RestingPair p = resting_pair(particles, 2.0 * RADIUS - overlap * dp,
+                                             rim_spacing * k / 12.0, options);
+          normal_force.push_back(p.fx);
+          worst_ratio = std::max(worst_ratio, std::fabs(p.fy) / p.fx);
+          worst_torque = std::max({worst_torque, std::fabs(p.torque_a) / (p.fx * RADIUS),
+                                   std::fabs(p.torque_b) / (p.fx * RADIUS)});
+          worst_couple = std::max(worst_couple, std::fabs(p.couple) / (p.fx * dp));
+          EXPECT_GT(p.fx, 0.0) << particles << " particles, overlap " << overlap << ", turn " << k
+                               << " " << options;
+        }
+        double mean = 0.0;
+        for (double f : normal_force) mean += f / normal_force.size();
+        const auto range = std::minmax_element(normal_force.begin(), normal_force.end());
+        const std::string where = std::to_string(particles) + " " + std::to_string(overlap) + " " + options;
+        EXPECT_LE(worst_ratio, 0.02) << where;
+        EXPECT_LT(worst_couple, 1e-12) << where;
+        const bool rim_points = !options.empty();
+        if (rim_points) EXPECT_LE(worst_torque, 0.01) << where;
+        if (overlap > 0.1 && (rim_points || particles == 61)) {
+          EXPECT_GT(*range.first / mean, 0.9) << where;
+          EXPECT_LT(*range.second / mean, 1.1) << where;
+        }
+        const std::string tag = std::to_string(particles) + "_" +
+            std::to_string((int) (overlap * 100)) + (rim_points ? "_rim_points_2" : "");
+        ::testing::Test::RecordProperty("tangential_over_normal_" + tag, as_text(worst_ratio));
+        ::testing::Test::RecordProperty("torque_over_FnR_" + tag, as_text(worst_torque));
+        ::testing::Test::RecordProperty("Fn_min_over_mean_" + tag, as_text(*range.first / mean));
+        ::testing::Test::RecordProperty("Fn_max_over_mean_" + tag, as_text(*range.second / mean));
       }
-      double mean = 0.0;
-      for (double f : normal_force) mean += f / normal_force.size();
-      const auto range = std::minmax_element(normal_force.begin(), normal_force.end());
-      EXPECT_LE(worst_ratio, 0.02) << particles << " " << overlap;
-      EXPECT_LT(worst_couple, 1e-12) << particles << " " << overlap;
-      // within 10% at 61 particles (0.96-1.06); at 127 the smallest is
-      // 0.8998 of the mean, recorded, not asserted (doc/fix_sphgran_contact.rst)
-      if (overlap > 0.1 && particles == 61) {
-        EXPECT_GT(*range.first / mean, 0.9) << particles;
-        EXPECT_LT(*range.second / mean, 1.1) << particles;
-      }
-      const std::string tag = std::to_string(particles) + "_" + std::to_string((int) (overlap * 100));
-      ::testing::Test::RecordProperty("tangential_over_normal_" + tag, as_text(worst_ratio));
-      ::testing::Test::RecordProperty("torque_over_FnR_" + tag, as_text(worst_torque));
-      ::testing::Test::RecordProperty("Fn_min_over_mean_" + tag, as_text(*range.first / mean));
-      ::testing::Test::RecordProperty("Fn_max_over_mean_" + tag, as_text(*range.second / mean));
     }
-  }
 }
 
 // The contact is at the outline: two resting disks whose centres are
 // 2R + 0.05 dp apart feel no force, at 2R - 0.05 dp they do, for the
 // registration with rim particles face to face and the one half a rim
-// spacing apart.
+// spacing apart, with and without rim points.
 TEST(Contact, ColourLawTouchesAtTheOutline)
 {
   for (int particles : {19, 37, 61, 91}) {
     const double dp = ring_spacing(particles, RADIUS);
     const double rim_spacing = 60.0 / outer_ring(particles);
-    for (double turn : {0.0, 0.5 * rim_spacing}) {
-      EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn).fx, 0.0)
-          << particles << " turn " << turn;
-      EXPECT_GT(resting_pair(particles, 2.0 * RADIUS - 0.05 * dp, turn).fx, 0.0)
-          << particles << " turn " << turn;
-    }
+    for (const std::string options : {"", "rim_points 2"})
+      for (double turn : {0.0, 0.5 * rim_spacing}) {
+        EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, options).fx, 0.0)
+            << particles << " turn " << turn << " " << options;
+        EXPECT_GT(resting_pair(particles, 2.0 * RADIUS - 0.05 * dp, turn, options).fx, 0.0)
+            << particles << " turn " << turn << " " << options;
+      }
   }
 }
 
@@ -404,7 +430,8 @@ void one_rank_and_two_ranks_agree(std::vector<std::string> scene, const std::str
 
 }    // namespace
 
-// Disks on two ranks collide exactly as on one, with either contact normal.
+// Disks on two ranks collide exactly as on one, with each contact normal and
+// with the colour law's rim points.
 TEST(Collision, OneRankAndTwoRanksAgree)
 {
   int nprocs;
@@ -413,6 +440,8 @@ TEST(Collision, OneRankAndTwoRanksAgree)
   for (const char *normal : {"average", "central", "colour"})
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, std::string("normal ") + normal),
                                  normal);
+  // the rim points' forces on ghosts return to their owners (reverse comm)
+  one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "rim_points 2"), "colour_rim_points");
 }
 
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing
@@ -474,26 +503,30 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
 {
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  const std::string file = "sphgran_contact_restart." + std::to_string(nprocs) + ".bin";
-  const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
-  State continued, restarted;
-  double touching;
-  {
-    Lammps lmp;
-    lmp.cmds(two_disks(1.0, 0.3 * RADIUS));
-    lmp.cmds({"run 2300", "write_restart " + file, "run 300"});
-    touching = lmp.equal("f_contact[1]");
-    continued = state_of(lmp, fields);
+  for (const std::string options : {"", "rim_points 2"}) {
+    const std::string file = "sphgran_contact_restart." + std::to_string(nprocs) +
+        (options.empty() ? "" : ".rim") + ".bin";
+    const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+    State continued, restarted;
+    double touching;
+    {
+      Lammps lmp;
+      lmp.cmds(two_disks(1.0, 0.3 * RADIUS, 61, options));
+      lmp.cmds({"run 2300", "write_restart " + file, "run 300"});
+      touching = lmp.equal("f_contact[1]");
+      continued = state_of(lmp, fields);
+    }
+    {
+      Lammps lmp;
+      lmp.cmds({"read_restart " + file,
+                "neighbor " + std::to_string(0.3 * ring_spacing(61, RADIUS)) + " bin",
+                "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+                "run 300"});
+      restarted = state_of(lmp, fields);
+    }
+    EXPECT_GT(touching, 0.0) << options;    // the comparison covers contact
+    expect_restart_continues(continued, restarted, file);
   }
-  {
-    Lammps lmp;
-    lmp.cmds({"read_restart " + file,
-              "neighbor " + std::to_string(0.3 * ring_spacing(61, RADIUS)) + " bin",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact", "run 300"});
-    restarted = state_of(lmp, fields);
-  }
-  EXPECT_GT(touching, 0.0);    // the comparison covers contact
-  expect_restart_continues(continued, restarted, file);
 }
 
 // The cyclic waveform drives a wall through a variable and continues across

@@ -125,6 +125,9 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "fix c all sphgran/contact every 0", "every must be >= 1");
   expect_error(scene, "fix c all sphgran/contact critical_angle 200", "critical_angle must be in");
   expect_error(scene, "fix c all sphgran/contact frobnicate 1", "Unknown fix sphgran/contact keyword");
+  expect_error(scene, "fix c all sphgran/contact rim_points 16", "rim_points must be 0-15");
+  expect_error(scene, "fix c all sphgran/contact rim_points 2 normal central",
+               "rim_points refines the colour law only");
   expect_error(scene, "fix c all sphgran/contact interior maybe", "Expected boolean parameter");
   expect_error(scene, "fix c all sphgran/contact normal radial",
                "normal must be 'colour'.*'average' \\(Eq. 41\\) or 'central'");

@@ -355,6 +355,36 @@ TEST(ContactLaw, ColourPenetrationAndCoefficient)
               0.5 * 2e8 * 6e-4 * 4e-7 * 2.5e5 / 400.0, 1e-9);
 }
 
+TEST(ContactLaw, CatmullRomRimPointsLieOnTheCircleOfTheRim)
+{
+  // the weights interpolate (t = 0, 1 give a, b) and sum to 1 (a translation
+  // moves the point with the particles: linear momentum exact)
+  double beta[4];
+  SPHGRAN::catmull_rom_weights(0.0, beta);
+  EXPECT_DOUBLE_EQ(beta[1], 1.0);
+  EXPECT_DOUBLE_EQ(beta[0] + beta[2] + beta[3], 0.0);
+  SPHGRAN::catmull_rom_weights(1.0, beta);
+  EXPECT_DOUBLE_EQ(beta[2], 1.0);
+  for (double t : {0.25, 0.5, 0.75}) {
+    SPHGRAN::catmull_rom_weights(t, beta);
+    EXPECT_NEAR(beta[0] + beta[1] + beta[2] + beta[3], 1.0, 1e-15);
+  }
+  // the rim of a 61-particle disk: 24 particles on a circle of radius 4 dp.
+  // a chord's midpoint falls 0.034 dp inside the circle, the curve's within
+  // 1e-3 dp of it (the cubic's error, 4.4e-4 dp by hand)
+  const double radius = 4.0, step = 2.0 * M_PI / 24.0;
+  SPHGRAN::catmull_rom_weights(0.5, beta);
+  double x = 0.0, y = 0.0;
+  for (int m = 0; m < 4; m++) {
+    x += beta[m] * radius * std::cos((m - 1) * step);
+    y += beta[m] * radius * std::sin((m - 1) * step);
+  }
+  const double chord_gap = radius - radius * std::cos(0.5 * step);
+  EXPECT_NEAR(chord_gap, 0.034, 0.001);
+  EXPECT_LT(std::fabs(std::sqrt(x * x + y * y) - radius), 1.0e-3);
+  EXPECT_NEAR(std::atan2(y, x), 0.5 * step, 1e-12);    // halfway along the arc, by symmetry
+}
+
 TEST(ContactLaw, PenetrationAndRepulsiveTraction)
 {
   const Vec2 n = {1, 0};

@@ -35,7 +35,14 @@ using MathConst::MY_PI;
 
 namespace {
 enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
+
+// pairs[first..] by disk, so that a point meets each foreign disk as one run
+void sort_by_disk(std::vector<int> &pairs, int first, const tagint *molecule)
+{
+  std::stable_sort(pairs.begin() + first, pairs.end(),
+                   [molecule](int a, int b) { return molecule[a] < molecule[b]; });
 }
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -43,7 +50,8 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)), interior(1),
     law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
     stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0),
-    contacts_step(-1), foreign_pairs_stale(1)
+    contacts_step(-1), foreign_pairs_stale(1), rim_points(0), rim_reach(0.0),
+    energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -57,7 +65,8 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
   virial_global_flag = virial_peratom_flag = 1;
   thermo_virial = 1;
   restart_global = 1;
-  comm_forward = std::max((int) NBOUNDARY, 2 * NSLOT);
+  comm_forward = std::max((int) NBOUNDARY, SLOT_COLUMNS);
+  comm_reverse = 2;
 
   int iarg = 3;
   while (iarg < narg) {
@@ -83,6 +92,14 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
+    if (strcmp(arg[iarg], "rim_points") == 0) {
+      rim_points = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rim_points < 0 || rim_points > 15)
+        error->all(FLERR, "Fix sphgran/contact: rim_points must be 0-15 (points between "
+                          "neighbouring rim particles; 2 is the measured choice)");
+      iarg += 2;
+      continue;
+    }
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "threshold") == 0) {
       if (value <= 0.0 || value >= 1.0)
@@ -102,11 +119,14 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix sphgran/contact keyword: {} (expected threshold, critical_angle, "
-                 "area, every, interior, normal)",
+                 "area, every, interior, normal, rim_points)",
                  arg[iarg]);
     }
     iarg += 2;
   }
+  if (rim_points > 0 && law != COLOUR)
+    error->all(FLERR, "Fix sphgran/contact: rim_points refines the colour law only; use it "
+                      "with normal colour");
 
   FixSPHGranContact::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -122,6 +142,9 @@ FixSPHGranContact::~FixSPHGranContact()
   memory->destroy(boundary);
   memory->destroy(slots);
   memory->destroy(candidate);
+  memory->destroy(energy_share);
+  memory->destroy(rim_force);
+  memory->destroy(rim_normal);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -154,12 +177,26 @@ void FixSPHGranContact::init()
       detection_sq[a * ntp1 + b] = d * d;
       cut = std::max(cut, d);
     }
+  // the rim points' carriers are up to one rim spacing beyond the particles'
+  if (law == COLOUR && rim_points > 0) {
+    double largest_spacing = 0.0;
+    for (int a = 1; a < ntp1; a++) largest_spacing = std::max(largest_spacing, pair->particle_spacing(a));
+    rim_reach = 1.5 * largest_spacing;
+    cut += rim_reach;
+    comm->cutghostuser = std::max(comm->cutghostuser, cut + neighbor->skin);
+  }
   // forces go to owned atoms only (post_force comes after the reverse
   // communication of forces), so every rank sees each pair it owns a side
   // of; the colour law sums over all of a particle's foreign neighbours
-  auto req = neighbor->add_request(this, law == COLOUR ? NeighConst::REQ_FULL
-                                                       : NeighConst::REQ_NEWTON_OFF);
-  req->set_cutoff(cut);
+  // with rim points the list reaches beyond the pair style's, and a
+  // perpetual one would become the parent that LAMMPS trims the pair
+  // style's half list from (with a zero cutoff in this version: an empty
+  // list); an occasional list, built at each reneighbouring, is never one
+  const bool own_build = rim_points > 0;
+  auto req = neighbor->add_request(this, (law == COLOUR ? NeighConst::REQ_FULL
+                                                        : NeighConst::REQ_NEWTON_OFF) |
+                                       (own_build ? NeighConst::REQ_OCCASIONAL : 0));
+  req->set_cutoff(own_build ? cut + neighbor->skin : cut);
   detect_now = 1;
   foreign_pairs_stale = 1;
 }
@@ -335,10 +372,15 @@ void FixSPHGranContact::build_foreign_pairs()
   const tagint *molecule = atom->molecule;
   const int *type = atom->type;
   const int inum = list->inum;
+  const int ntp1 = atom->ntypes + 1;
   const double skin = neighbor->skin;
+  // a rim point between i and its neighbour is up to half a rim spacing from i
+  const double point_reach = rim_points > 0 ? 0.5 * rim_reach : 0.0;
+  if (rim_points > 0) detect_rim();
   for (int ii = 0; ii < inum; ii++) {
     const int i = list->ilist[ii];
-    const double half_i = 0.5 * pair->particle_spacing(type[i]) + skin;
+    const double half_i = 0.5 * pair->particle_spacing(type[i]) + skin +
+        (rim_points > 0 && rim_normal[i][0] != 0.0 ? point_reach : 0.0);
     const int *jlist = list->firstneigh[i];
     candidate[i] = 0.0;
     for (int jj = 0; jj < list->numneigh[i] && candidate[i] == 0.0; jj++) {
@@ -361,14 +403,137 @@ void FixSPHGranContact::build_foreign_pairs()
     foreign_first[ii] = first;
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (molecule[j] != molecule[i] && (candidate[i] != 0.0 || candidate[j] != 0.0))
-        foreign_j.push_back(j);
+      if (molecule[j] == molecule[i] || (candidate[i] == 0.0 && candidate[j] == 0.0)) continue;
+      // the list reaches farther with rim points; the particles' pairs do not
+      const double reach = std::sqrt(detection_sq[type[i] * ntp1 + type[j]]) + skin;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
+      if (rim_points == 0 || dx * dx + dy * dy < reach * reach) foreign_j.push_back(j);
     }
-    // by disk, so that pass 1 meets each foreign disk as one run
-    std::stable_sort(foreign_j.begin() + first, foreign_j.end(),
-                     [molecule](int a, int b) { return molecule[a] < molecule[b]; });
+    sort_by_disk(foreign_j, first, molecule);
   }
   foreign_first[inum] = (int) foreign_j.size();
+  if (rim_points > 0) build_rim_segments();
+}
+
+/* ----------------------------------------------------------------------
+   rim particles and their outward normals for the rim points: Eq. 37-39
+   within each particle's own disk, at the build (the pair style's colour
+   is that of the last step, and of no step at the start of a run); then
+   the rim segments a -> b of owned rim particles a and the foreign
+   particles near each (rim points, sphgran_contact.h). Along the outline
+   (counter-clockwise of a's outward normal) b is the nearest boundary
+   particle of the same disk ahead of a, next the second, prev the nearest
+   behind; "the same rim" means normals within 90 degrees and within
+   rim_reach (twice that for next). A segment is kept where a or b may
+   touch another disk before the next build; a rim particle with a complete
+   segment carries 1 / (N + 1) of its energy, its points the rest.
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::detect_rim()
+{
+  double **x = atom->x;
+  const tagint *molecule = atom->molecule;
+  const int *type = atom->type;
+  const int inum = list->inum;
+  for (int ii = 0; ii < inum; ii++) {
+    const int a = list->ilist[ii];
+    const auto &pa = pair->particle(a);
+    double colour = pa.volume * pair->kernel(type[a], type[a]).value(0.0), gx = 0.0, gy = 0.0;
+    const int *jlist = list->firstneigh[a];
+    for (int jj = 0; jj < list->numneigh[a]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] != molecule[a]) continue;
+      const double dx = x[a][0] - x[j][0], dy = x[a][1] - x[j][1];
+      double w, dw_over_r;
+      pair->kernel(type[a], type[j]).evaluate(std::sqrt(dx * dx + dy * dy), w, dw_over_r);
+      colour += pair->volume(j) * w;
+      gx += pair->volume(j) * dw_over_r * dx;
+      gy += pair->volume(j) * dw_over_r * dy;
+    }
+    const double length = std::sqrt(gx * gx + gy * gy);
+    bool on_rim = colour < threshold && length > 0.0;
+    const double nx = on_rim ? -gx / length : 0.0, ny = on_rim ? -gy / length : 0.0;
+    // the outermost layer only: no particle of the disk half a spacing further out
+    const double beyond = 0.5 * pair->particle_spacing(type[a]);
+    for (int jj = 0; jj < list->numneigh[a] && on_rim; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] == molecule[a] && (x[j][0] - x[a][0]) * nx + (x[j][1] - x[a][1]) * ny > beyond)
+        on_rim = false;
+    }
+    rim_normal[a][0] = on_rim ? 1.0 : 0.0;
+    rim_normal[a][1] = on_rim ? nx : 0.0;
+    rim_normal[a][2] = on_rim ? ny : 0.0;
+  }
+  comm_mode = 3;
+  comm->forward_comm(this, 3);
+}
+
+void FixSPHGranContact::build_rim_segments()
+{
+  double **x = atom->x;
+  const tagint *molecule = atom->molecule;
+  const int *type = atom->type;
+  const int inum = list->inum;
+  const int ntp1 = atom->ntypes + 1;
+  const double reach_sq = rim_reach * rim_reach;
+  segment_atoms.clear();
+  segment_first.assign(1, 0);
+  segment_j.clear();
+  for (int ii = 0; ii < inum; ii++) {
+    const int a = list->ilist[ii];
+    energy_share[a] = 1.0;
+    if (rim_normal[a][0] == 0.0) continue;
+    const double nx = rim_normal[a][1], ny = rim_normal[a][2];
+    const int *jlist = list->firstneigh[a];
+    int prev = -1, b = -1, next = -1;
+    double s_prev = -std::numeric_limits<double>::max();
+    double s_b = std::numeric_limits<double>::max(), s_next = s_b;
+    for (int jj = 0; jj < list->numneigh[a]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] != molecule[a] || rim_normal[j][0] == 0.0) continue;
+      if (nx * rim_normal[j][1] + ny * rim_normal[j][2] <= 0.0) continue;
+      const double dx = x[j][0] - x[a][0], dy = x[j][1] - x[a][1];
+      const double rsq = dx * dx + dy * dy;
+      const double along = -dx * ny + dy * nx;    // along the tangent (-n_y, n_x)
+      if (along > 0.0 && rsq < 4.0 * reach_sq) {
+        if (along < s_b) {
+          next = b;
+          s_next = s_b;
+          b = j;
+          s_b = along;
+        } else if (along < s_next) {
+          next = j;
+          s_next = along;
+        }
+      } else if (along < 0.0 && rsq < reach_sq && along > s_prev) {
+        prev = j;
+        s_prev = along;
+      }
+    }
+    if (prev < 0 || b < 0 || next < 0) continue;
+    const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
+    if (dx * dx + dy * dy >= reach_sq) continue;
+    energy_share[a] = 1.0 / (rim_points + 1);
+    if (candidate[a] == 0.0 && candidate[b] == 0.0) continue;
+    segment_atoms.insert(segment_atoms.end(), {prev, a, b, next});
+    // the foreign particles within a kernel support of any of the points
+    // (within half the segment, plus 0.05 d of bulge, of its midpoint) until
+    // the next build (a point moves at most 1.25 skin / 2, its weights'
+    // absolute sum being at most 1.25)
+    const double mid_x = 0.5 * (x[a][0] + x[b][0]), mid_y = 0.5 * (x[a][1] + x[b][1]);
+    const double margin = 0.5 * std::sqrt(dx * dx + dy * dy) +
+        0.05 * pair->particle_spacing(type[a]) + 1.25 * neighbor->skin;
+    const int first = (int) segment_j.size();
+    for (int jj = 0; jj < list->numneigh[a]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] == molecule[a]) continue;
+      const double reach = std::sqrt(detection_sq[type[a] * ntp1 + type[j]]) + margin;
+      const double ex = x[j][0] - mid_x, ey = x[j][1] - mid_y;
+      if (ex * ex + ey * ey < reach * reach) segment_j.push_back(j);
+    }
+    sort_by_disk(segment_j, first, molecule);
+    segment_first.push_back((int) segment_j.size());
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -490,6 +655,154 @@ inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, doubl
 }
 
 /* ----------------------------------------------------------------------
+   a point's colour in each foreign disk whose particles (carriers, sorted
+   by disk) reach it: visit(disk, colour, rate, nearest, begin, end) per
+   disk, with stage_w and stage_dw_over_r[begin..end) the kernels (the
+   disk's own) of the run's carriers. rate is sum V_j grad W . (v - v_j).
+------------------------------------------------------------------------- */
+
+template <class Visit>
+void FixSPHGranContact::foreign_colours(const Point &point, const int *carriers, int count,
+                                        Visit &&visit)
+{
+  stage_r_squared.resize(count);
+  stage_inv_h.resize(count);
+  stage_alpha_d.resize(count);
+  stage_w.resize(count);
+  stage_dw_over_r.resize(count);
+  for (int p = 0; p < count; p++) {
+    const auto &pj = pair->particle(carriers[p]);
+    const CubicSpline2D &kernel = pair->kernel(pj.type, pj.type);    // B's colour
+    const double dx = point.x - pj.x, dy = point.y - pj.y;
+    stage_r_squared[p] = dx * dx + dy * dy;
+    stage_inv_h[p] = kernel.inv_h;
+    stage_alpha_d[p] = kernel.alpha_d;
+  }
+  // the kernels of all of the point's pairs in one vectorised loop
+  evaluate_pairs(count, stage_r_squared.data(), stage_inv_h.data(), stage_alpha_d.data(),
+                 stage_w.data(), stage_dw_over_r.data());
+  for (int run = 0; run < count;) {
+    const tagint disk = pair->particle(carriers[run]).molecule;
+    double colour = 0.0, rate = 0.0, nearest_sq = std::numeric_limits<double>::max();
+    int nearest = -1, p = run;
+    for (; p < count; p++) {
+      const int j = carriers[p];
+      const auto &pj = pair->particle(j);
+      if (pj.molecule != disk) break;
+      if (stage_w[p] <= 0.0) continue;    // beyond the support
+      const double v_dot_x =
+          (point.vx - pj.vx) * (point.x - pj.x) + (point.vy - pj.vy) * (point.y - pj.y);
+      colour += pj.volume * stage_w[p];
+      rate += pj.volume * stage_dw_over_r[p] * v_dot_x;
+      if (stage_r_squared[p] < nearest_sq) {
+        nearest_sq = stage_r_squared[p];
+        nearest = j;
+      }
+    }
+    if (nearest >= 0) visit(disk, colour, rate, nearest, run, p);
+    run = p;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   Eq. 36 and 43 for particle (or rim point of particle) i at a penetration
+   of another disk whose nearest particle is j
+------------------------------------------------------------------------- */
+
+double FixSPHGranContact::colour_traction(int i, int nearest, double depth, double rate) const
+{
+  const int itype = pair->particle(i).type, jtype = pair->particle(nearest).type;
+  const PenaltyParameters penalty = penalty_parameters(
+      pair->density(i), pair->sound_speed(i), pair->material(itype).E, pair->density(nearest),
+      pair->sound_speed(nearest), pair->material(jtype).E,
+      0.5 * (pair->particle_spacing(itype) + pair->particle_spacing(jtype)));
+  return contact_traction(depth, rate, penalty);
+}
+
+/* ----------------------------------------------------------------------
+   the rim points' forces (sphgran_contact.h, catmull_rom_weights): each
+   point's penetration of each foreign disk, as a particle's in pass 1, with
+   1 / (N + 1) of the energy; the central force between the point and each
+   carrier goes to the carrier and, by the weights, to the segment's four
+   particles; ghosts' shares return to their owners by reverse comm. Each
+   point is evaluated once, on the rank that owns its segment.
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, double &deepest)
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) rim_force[i][0] = rim_force[i][1] = 0.0;
+  rim_contacts.clear();
+  const double share = 1.0 / (rim_points + 1);
+  const int nsegments = (int) segment_first.size() - 1;
+  for (int s = 0; s < nsegments; s++) {
+    const int *parents = &segment_atoms[4 * s];
+    int a = parents[1];
+    // a point of the segment is no deeper than its ends plus the gap between
+    // the arc and the other outline (s^2 / 2 R_eff, 0.06 d at 61 particles)
+    // and the field's ripple (0.01 d): beyond RIM_SKIP d out, it has no energy
+    if (std::max(slots[a][DEEPEST], slots[parents[2]][DEEPEST]) < -RIM_SKIP) continue;
+    const auto &pa = pair->particle(a);
+    const double d_a = pair->particle_spacing(pa.type);
+    const double touching_weight = pair->kernel(pa.type, pa.type).value(d_a);
+    const int *carriers = &segment_j[segment_first[s]];
+    for (int k = 1; k <= rim_points; k++) {
+      double beta[4];
+      catmull_rom_weights((double) k / (rim_points + 1), beta);
+      Point point = {0.0, 0.0, 0.0, 0.0};
+      for (int m = 0; m < 4; m++) {
+        const auto &pm = pair->particle(parents[m]);
+        point.x += beta[m] * pm.x;
+        point.y += beta[m] * pm.y;
+        point.vx += beta[m] * pm.vx;
+        point.vy += beta[m] * pm.vy;
+      }
+      foreign_colours(point, carriers, segment_first[s + 1] - segment_first[s],
+                      [&](tagint disk, double colour, double rate, int nearest, int begin, int end) {
+        const ColourReference ref = {reference_colour[disk], reference_slope[disk],
+                                     reference_diameter[disk]};
+        const double depth = colour_penetration(colour, ref, d_a);
+        if (depth <= 0.0) return;
+        deepest = std::max(deepest, depth / d_a);
+        const double traction = colour_traction(a, nearest, depth, rate / ref.slope);
+        if (traction <= 0.0) return;
+        const double c = share *
+            colour_force_coefficient(traction, area_factor * d_a, pa.volume, touching_weight, 0.5, ref);
+        for (int p = begin; p < end; p++) {
+          if (stage_w[p] <= 0.0) continue;
+          const int j = carriers[p];
+          const auto &pj = pair->particle(j);
+          const double rx = point.x - pj.x, ry = point.y - pj.y;
+          const double scale = -c * pj.volume * stage_dw_over_r[p];
+          const double fx = scale * rx, fy = scale * ry;    // on the point, along x_point - x_j
+          rim_force[j][0] -= fx;
+          rim_force[j][1] -= fy;
+          for (int m = 0; m < 4; m++) {
+            rim_force[parents[m]][0] += beta[m] * fx;
+            rim_force[parents[m]][1] += beta[m] * fy;
+          }
+          if (evflag) {
+            double v[6] = {rx * fx, ry * fy, 0.0, rx * fy, 0.0, 0.0};
+            v_tally(1, &a, 1.0, v);
+          }
+          ncontacts += 1.0;
+          couple += rx * fy - ry * fx;
+          // force on disk_j from disk_i, at the midpoint
+          rim_contacts.push_back({pa.molecule, pj.molecule, -fx, -fy, 0.5 * (point.x + pj.x),
+                                  0.5 * (point.y + pj.y)});
+        }
+      });
+    }
+  }
+  comm->reverse_comm(this);
+  double **f = atom->f;
+  for (int i = 0; i < nlocal; i++) {
+    f[i][0] += rim_force[i][0];
+    f[i][1] += rim_force[i][1];
+  }
+}
+
+/* ----------------------------------------------------------------------
    the colour contact law (sphgran_contact.h): pass 1 sums each candidate's
    colour from every foreign disk it meets and turns it into a force
    coefficient; the coefficients go to the ghosts; pass 2 applies the
@@ -503,7 +816,10 @@ inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, doubl
 void FixSPHGranContact::post_force_colour()
 {
   // collective (it communicates): every rank builds at the same steps
-  if (neighbor->ago == 0 || foreign_pairs_stale) build_foreign_pairs();
+  if (neighbor->ago == 0 || foreign_pairs_stale) {
+    if (rim_points > 0) neighbor->build_one(list);
+    build_foreign_pairs();
+  }
   foreign_pairs_stale = 0;
   // disks created inside each other are worth a warning at their first run
   const bool first_run = update->setupflag && reference_colours();
@@ -519,82 +835,47 @@ void FixSPHGranContact::post_force_colour()
   double deepest = 0.0, nboundary = 0.0;
   for (int i = 0; i < nlocal; i++) nboundary += boundary[i][FLAG];
 
-  // pass 1, candidates only: per foreign disk (a run of the sorted pairs),
-  // colour, its rate and the nearest particle (whose material enters Eq. 36)
+  // pass 1, candidates only: per foreign disk, colour, rate and the nearest
+  // particle (whose material enters Eq. 36) become a force coefficient
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     for (int k = 0; k < 2 * NSLOT; k++) slots[i][k] = 0.0;
+    slots[i][DEEPEST] = -std::numeric_limits<double>::max();
     if (candidate[i] == 0.0) continue;
     const auto &pi = pair->particle(i);
-    const int first = foreign_first[ii], count = foreign_first[ii + 1] - first;
-    stage_r_squared.resize(count);
-    stage_inv_h.resize(count);
-    stage_alpha_d.resize(count);
-    stage_w.resize(count);
-    stage_dw_over_r.resize(count);
-    for (int p = 0; p < count; p++) {
-      const auto &pj = pair->particle(foreign_j[first + p]);
-      const CubicSpline2D &kernel = pair->kernel(pj.type, pj.type);    // B's colour
-      const double dx = pi.x - pj.x, dy = pi.y - pj.y;
-      stage_r_squared[p] = dx * dx + dy * dy;
-      stage_inv_h[p] = kernel.inv_h;
-      stage_alpha_d[p] = kernel.alpha_d;
-    }
-    // the kernels of all of i's pairs in one vectorised loop
-    evaluate_pairs(count, stage_r_squared.data(), stage_inv_h.data(), stage_alpha_d.data(),
-                   stage_w.data(), stage_dw_over_r.data());
     const double d_i = pair->particle_spacing(pi.type);
+    const double share = rim_points > 0 ? energy_share[i] : 1.0;
+    const Point point = {pi.x, pi.y, pi.vx, pi.vy};
     int nactive = 0;
-    for (int run = 0; run < count;) {
-      const tagint disk = pair->particle(foreign_j[first + run]).molecule;
-      double colour = 0.0, rate = 0.0, nearest_sq = std::numeric_limits<double>::max();
-      int nearest = -1, p = run;
-      for (; p < count; p++) {
-        const int j = foreign_j[first + p];
-        const auto &pj = pair->particle(j);
-        if (pj.molecule != disk) break;
-        if (stage_w[p] <= 0.0) continue;    // beyond the support
-        const double v_dot_x = (pi.vx - pj.vx) * (pi.x - pj.x) + (pi.vy - pj.vy) * (pi.y - pj.y);
-        colour += pj.volume * stage_w[p];
-        rate += pj.volume * stage_dw_over_r[p] * v_dot_x;
-        if (stage_r_squared[p] < nearest_sq) {
-          nearest_sq = stage_r_squared[p];
-          nearest = j;
-        }
-      }
-      run = p;
-      if (nearest < 0) continue;
+    foreign_colours(point, &foreign_j[foreign_first[ii]], foreign_first[ii + 1] - foreign_first[ii],
+                    [&](tagint disk, double colour, double rate, int nearest, int, int) {
       const ColourReference ref = {reference_colour[disk], reference_slope[disk],
                                    reference_diameter[disk]};
       const double depth = colour_penetration(colour, ref, d_i);
-      if (depth <= 0.0) continue;
-      const int jtype = pair->particle(nearest).type;
-      const PenaltyParameters penalty = penalty_parameters(
-          pair->density(i), pair->sound_speed(i), pair->material(pi.type).E,
-          pair->density(nearest), pair->sound_speed(nearest), pair->material(jtype).E,
-          0.5 * (d_i + pair->particle_spacing(jtype)));
-      const double traction = contact_traction(depth, rate / ref.slope, penalty);
+      slots[i][DEEPEST] = std::max(slots[i][DEEPEST], depth / d_i);
+      if (depth <= 0.0) return;
+      const double traction = colour_traction(i, nearest, depth, rate / ref.slope);
       deepest = std::max(deepest, depth / d_i);
       if (first_run && depth / d_i > deepest_start) {
         deepest_start = depth / d_i;
         deepest_pair[0] = pi.molecule;
         deepest_pair[1] = disk;
       }
-      if (traction <= 0.0) continue;
+      if (traction <= 0.0) return;
       if (nactive == NSLOT)
         error->one(FLERR,
                    "Fix sphgran/contact: atom {} penetrates more than {} other disks at once; "
                    "the disks overlap far beyond contact (check the packing and the time step)",
                    tag[i], NSLOT);
       slots[i][2 * nactive] = (double) disk;
-      slots[i][2 * nactive++ + 1] =
+      slots[i][2 * nactive++ + 1] = share *
           colour_force_coefficient(traction, area_factor * d_i, pi.volume,
                                    pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
-    }
+    });
   }
   if (first_run) warn_overlapping_disks(deepest_start, deepest_pair);
   comm_mode = 1;
-  comm->forward_comm(this, 2 * NSLOT);
+  comm->forward_comm(this, SLOT_COLUMNS);
 
   // pass 2: the central pair forces on owned particles
   double ncontacts = 0.0, couple = 0.0;
@@ -621,6 +902,7 @@ void FixSPHGranContact::post_force_colour()
       }
     }
   }
+  if (rim_points > 0) rim_point_forces(ncontacts, couple, deepest);
   contacts_step = -1;    // recorded on demand (particle_contacts)
   stats[0] = ncontacts;
   stats[1] = nboundary;
@@ -657,7 +939,10 @@ void FixSPHGranContact::warn_overlapping_disks(double deepest_start, const tagin
 
 const std::vector<FixSPHGranContact::ParticleContact> &FixSPHGranContact::particle_contacts()
 {
-  if (law == COLOUR && contacts_step != update->ntimestep) record_colour_contacts();
+  if (law == COLOUR && contacts_step != update->ntimestep) {
+    record_colour_contacts();
+    contacts.insert(contacts.end(), rim_contacts.begin(), rim_contacts.end());
+  }
   return contacts;
 }
 
@@ -801,9 +1086,12 @@ int FixSPHGranContact::pack_forward_comm(int n, int *list_, double *buf, int /*p
       for (int c = 0; c < NBOUNDARY; c++) buf[m++] = boundary[list_[k]][c];
   } else if (comm_mode == 1) {
     for (int k = 0; k < n; k++)
-      for (int c = 0; c < 2 * NSLOT; c++) buf[m++] = slots[list_[k]][c];
-  } else {
+      for (int c = 0; c < SLOT_COLUMNS; c++) buf[m++] = slots[list_[k]][c];
+  } else if (comm_mode == 2) {
     for (int k = 0; k < n; k++) buf[m++] = candidate[list_[k]];
+  } else {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 3; c++) buf[m++] = rim_normal[list_[k]][c];
   }
   return m;
 }
@@ -816,9 +1104,33 @@ void FixSPHGranContact::unpack_forward_comm(int n, int first, double *buf)
       for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = buf[m++];
   } else if (comm_mode == 1) {
     for (int i = first; i < first + n; i++)
-      for (int c = 0; c < 2 * NSLOT; c++) slots[i][c] = buf[m++];
-  } else {
+      for (int c = 0; c < SLOT_COLUMNS; c++) slots[i][c] = buf[m++];
+  } else if (comm_mode == 2) {
     for (int i = first; i < first + n; i++) candidate[i] = buf[m++];
+  } else {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < 3; c++) rim_normal[i][c] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSPHGranContact::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    buf[m++] = rim_force[i][0];
+    buf[m++] = rim_force[i][1];
+  }
+  return m;
+}
+
+void FixSPHGranContact::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    rim_force[list_[k]][0] += buf[m++];
+    rim_force[list_[k]][1] += buf[m++];
   }
 }
 
@@ -829,8 +1141,11 @@ void FixSPHGranContact::unpack_forward_comm(int n, int first, double *buf)
 void FixSPHGranContact::grow_arrays(int nmax)
 {
   memory->grow(boundary, nmax, NBOUNDARY, "sphgran/contact:boundary");
-  memory->grow(slots, nmax, 2 * NSLOT, "sphgran/contact:slots");
+  memory->grow(slots, nmax, SLOT_COLUMNS, "sphgran/contact:slots");
   memory->grow(candidate, nmax, "sphgran/contact:candidate");
+  memory->grow(energy_share, nmax, "sphgran/contact:energy_share");
+  memory->grow(rim_force, nmax, 2, "sphgran/contact:rim_force");
+  memory->grow(rim_normal, nmax, 3, "sphgran/contact:rim_normal");
   array_atom = boundary;
 }
 
@@ -853,7 +1168,8 @@ int FixSPHGranContact::unpack_exchange(int nlocal, double *buf)
 
 double FixSPHGranContact::memory_usage()
 {
-  return (double) atom->nmax * (NBOUNDARY + 2 * NSLOT + 1) * sizeof(double) +
-      (double) (foreign_first.capacity() + foreign_j.capacity()) * sizeof(int) +
-      (double) contacts.capacity() * sizeof(ParticleContact);
+  return (double) atom->nmax * (NBOUNDARY + SLOT_COLUMNS + 7) * sizeof(double) +
+      (double) (foreign_first.capacity() + foreign_j.capacity() + segment_atoms.capacity() +
+                segment_first.capacity() + segment_j.capacity()) * sizeof(int) +
+      (double) (contacts.capacity() + rim_contacts.capacity()) * sizeof(ParticleContact);
 }

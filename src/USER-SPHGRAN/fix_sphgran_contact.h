@@ -34,6 +34,8 @@ class FixSPHGranContact : public Fix {
   double compute_vector(int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
   int pack_exchange(int, double *) override;
@@ -82,9 +84,13 @@ class FixSPHGranContact : public Fix {
   // colour law (sphgran_contact.h): per disk (index = molecule ID) its
   // colour, slope and particle diameter d at d/2 outside its outline; per
   // atom, up to NSLOT (disk ID, force coefficient c) of the disks it is
-  // inside; the pairs of the full neighbour list between different disks
-  // that can touch before the next build (build_foreign_pairs)
+  // inside, and its deepest penetration of any; the pairs of the full
+  // neighbour list between different disks that can touch before the next
+  // build (build_foreign_pairs)
   static constexpr int NSLOT = 4;
+  static constexpr int DEEPEST = 2 * NSLOT;    // a last column: the deepest penetration / d
+  static constexpr int SLOT_COLUMNS = 2 * NSLOT + 1;
+  static constexpr double RIM_SKIP = 0.15;    // rim points skipped where both ends are this far out (d)
   std::vector<double> reference_colour, reference_slope, reference_diameter;
   double **slots;
   double *candidate;    // 1 where the particle may be inside another disk before the next build
@@ -93,6 +99,26 @@ class FixSPHGranContact : public Fix {
   bigint contacts_step;    // the step the colour law's contacts were recorded for
   int foreign_pairs_stale;    // set by init(): the pairs are built at the next post_force
   std::vector<double> stage_r_squared, stage_inv_h, stage_alpha_d, stage_w, stage_dw_over_r;
+
+  // rim points (sphgran_contact.h, catmull_rom_weights): N per pair of
+  // neighbouring rim particles; per segment its four particles (prev, a, b,
+  // next, local or ghost) and the foreign particles near it, sorted by disk
+  int rim_points;
+  double rim_reach;        // the farthest a rim neighbour may be; the list's extension
+  double *energy_share;    // per atom: 1, or 1 / (N + 1) on a rim with points
+  double **rim_force;      // per atom and ghost: the points' forces, until the reverse comm
+  double **rim_normal;     // per atom and ghost, at builds: on the rim (0/1), outward normal
+  std::vector<int> segment_atoms, segment_first, segment_j;
+  std::vector<ParticleContact> rim_contacts;
+
+  struct Point {
+    double x, y, vx, vy;
+  };
+  template <class Visit> void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
+  double colour_traction(int i, int nearest, double depth, double rate) const;
+  void detect_rim();
+  void build_rim_segments();
+  void rim_point_forces(double &ncontacts, double &couple, double &deepest);
 
   void detect_boundary();
   void update_normals();

@@ -192,6 +192,27 @@ inline double colour_force_coefficient(double traction, double contact_length, d
   return share * contact_length * volume * touching_weight * traction / ref.slope;
 }
 
+// Rim points (fix sphgran/contact rim_points N, a reading beyond the paper):
+// the colour law's energy is sampled at the particles, so the load on a
+// disk rim sits on the few particles inside the other disk's outline and
+// its resultant misses the disk's centre by a fraction of the particle
+// spacing (a torque of 0.03 F_n R at 61 particles). N points between each
+// pair of neighbouring rim particles a, b sample it more finely: point k
+// (t = k / (N + 1)) lies on the Catmull-Rom curve through the rim particles
+// prev, a, b, next (a circle through equally spaced points to 1e-3 of the
+// spacing), x_t = sum_m beta_m(t) x_m with sum_m beta_m = 1, and a force F
+// on it acts as beta_m F on particle m: the total force and the moment
+// about any point are those of F at x_t (momenta exact). The rim particles
+// and the points each carry 1 / (N + 1) of a particle's energy.
+inline void catmull_rom_weights(double t, double beta[4])
+{
+  const double t2 = t * t, t3 = t2 * t;
+  beta[0] = 0.5 * (-t + 2.0 * t2 - t3);
+  beta[1] = 0.5 * (2.0 - 5.0 * t2 + 3.0 * t3);
+  beta[2] = 0.5 * (t + 4.0 * t2 - 3.0 * t3);
+  beta[3] = 0.5 * (-t2 + t3);
+}
+
 }    // namespace SPHGRAN
 
 #endif
