@@ -42,6 +42,10 @@ set_tests_properties(contact_2_ranks PROPERTIES
 add_test(NAME jamming_decks_smoke
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_jamming)
 
+# the annotated deck of examples/tutorial, as a user copies it
+add_test(NAME tutorial_deck
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/tutorial_smoke.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/tutorial)
+
 # the packing generator for other sizes, seeds and packing fractions, and its
 # ERROR where a packing fraction is out of reach
 add_test(NAME prepare_sweep
