@@ -34,7 +34,7 @@ add_test(NAME bad_input COMMAND test_errors)
 sphgran_lammps_test(test_contact test_contact.cpp)
 add_test(NAME contact COMMAND test_contact)
 add_test(NAME contact_2_ranks
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_contact> --gtest_filter=Collision.OneRank*)
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_contact> --gtest_filter=Collision.OneRank*:Wall.RimPointsOnOneRank*)
 set_tests_properties(contact_2_ranks PROPERTIES
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 

@@ -365,29 +365,138 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
 }
 
 // A disk thrown at a wall: it bounces, no particle passes the wall, and
-// its momentum change equals the impulse of the wall force.
+// its momentum change equals the impulse of the wall force, with and
+// without rim points.
 TEST(Wall, NormalImpactBalancesTheWallImpulse)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, ""));
-  const double wall = RADIUS + 0.1e-3;
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
-            "fix wall all sphgran/wall xhi " + std::to_string(wall), "velocity all set 2.0 0 NULL",
-            "fix impulse all ave/time 1 1 1 f_wall[2] ave running", "run 0"});
-  const double p0 = lmp.equal("mass(all)*vcm(all,x)");
-  double rightmost = -1.0;
-  for (int k = 0; k < 20; k++) {
-    lmp.cmd("run 100 pre no post no");
-    rightmost = std::max(rightmost, lmp.equal("bound(all,xmax)"));
+  for (const std::string options : {"", "rim_points 2"}) {
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, ""));
+    const double wall = RADIUS + 0.1e-3;
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+              "fix wall all sphgran/wall xhi " + std::to_string(wall), "velocity all set 2.0 0 NULL",
+              "fix impulse all ave/time 1 1 1 f_wall[2] ave running", "run 0"});
+    const double p0 = lmp.equal("mass(all)*vcm(all,x)");
+    double rightmost = -1.0;
+    for (int k = 0; k < 20; k++) {
+      lmp.cmd("run 100 pre no post no");
+      rightmost = std::max(rightmost, lmp.equal("bound(all,xmax)"));
+    }
+    const double p1 = lmp.equal("mass(all)*vcm(all,x)");
+    // the running average has 2001 samples: steps 0 to 2000
+    const double impulse = lmp.equal("f_impulse") * 2001 * 1e-7;
+    EXPECT_LT(p1, 0.0) << options;
+    EXPECT_NEAR(p1 - p0, -impulse, 1e-9 * std::fabs(p0)) << options;
+    EXPECT_LT(rightmost, wall) << options;
+    ::testing::Test::RecordProperty("wall_restitution" + std::string(options.empty() ? "" : "_rim_points_2"),
+                                    as_text(-p1 / p0));
   }
-  const double p1 = lmp.equal("mass(all)*vcm(all,x)");
-  // the running average has 2001 samples: steps 0 to 2000
-  const double impulse = lmp.equal("f_impulse") * 2001 * 1e-7;
-  EXPECT_LT(p1, 0.0);
-  EXPECT_NEAR(p1 - p0, -impulse, 1e-9 * std::fabs(p0));
-  EXPECT_LT(rightmost, wall);
-  ::testing::Test::RecordProperty("wall_restitution", as_text(-p1 / p0));
+}
+
+namespace {
+
+// one resting disk (turned by `turn` degrees) pressed `overlap` dp into a
+// wall ylo: the wall's push and the torque about the disk's centre
+struct WallPress {
+  double fy, torque;
+};
+
+WallPress pressed_on_wall(int particles, double overlap, double turn, const std::string &options)
+{
+  const double dp = ring_spacing(particles, RADIUS);
+  Lammps lmp;
+  lmp.cmds(disk_scene(particles, ""));
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
+            "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+            "fix wall all sphgran/wall ylo " + std::to_string(-RADIUS + overlap * dp), "run 0"});
+  return {lmp.equal("fcm(all,y)"), lmp.equal("torque(all,z)")};
+}
+
+}    // namespace
+
+// A disk pressed on a wall at 12 registrations across one rim spacing: on
+// the particles alone the push misses the centre (torque up to 0.078 F_n R
+// at 0.05 dp, 0.022 at 0.15 dp) and varies by -27%..+25% of its mean at
+// 0.05 dp; with the contact's rim points (which the wall uses too) the
+// torque is below 0.01 F_n R and F_n within 10% of its mean (measured 0.0056
+// and 2.4% at most).
+TEST(Wall, RimPointsCentreThePush)
+{
+  const int particles = 61;
+  const double rim_spacing = 60.0 / outer_ring(particles);
+  for (const std::string options : {"", "rim_points 2"})
+    for (double overlap : {0.05, 0.15}) {
+      std::vector<double> push;
+      double worst_torque = 0.0;
+      for (int k = 0; k < 12; k++) {
+        const WallPress w = pressed_on_wall(particles, overlap, rim_spacing * k / 12.0, options);
+        EXPECT_GT(w.fy, 0.0) << overlap << " " << options;
+        push.push_back(w.fy);
+        worst_torque = std::max(worst_torque, std::fabs(w.torque) / (w.fy * RADIUS));
+      }
+      double mean = 0.0;
+      for (double f : push) mean += f / push.size();
+      const auto range = std::minmax_element(push.begin(), push.end());
+      if (!options.empty()) {
+        EXPECT_LE(worst_torque, 0.01) << overlap;
+        EXPECT_GT(*range.first / mean, 0.9) << overlap;
+        EXPECT_LT(*range.second / mean, 1.1) << overlap;
+      }
+      const std::string tag = std::to_string((int) (overlap * 100)) + (options.empty() ? "" : "_rim_points_2");
+      ::testing::Test::RecordProperty("wall_torque_over_FnR_" + tag, as_text(worst_torque));
+      ::testing::Test::RecordProperty("wall_Fn_min_over_mean_" + tag, as_text(*range.first / mean));
+      ::testing::Test::RecordProperty("wall_Fn_max_over_mean_" + tag, as_text(*range.second / mean));
+    }
+}
+
+// The wall needs the contact fix's rim segments of the same step.
+TEST(Wall, RimPointsNeedTheContactFixFirst)
+{
+  auto scene = disk_scene(61, "");
+  scene.insert(scene.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                             "fix int all sphgran/integrate", "fix wall all sphgran/wall ylo -0.0031",
+                             "fix contact all sphgran/contact rim_points 2"});
+  expect_error(scene, "run 0", "define the contact fix before the wall fix");
+}
+
+// A disk sliding on a wall across the boundary of two ranks: the rim points'
+// pushes on ghosts return to their owners, so 1 and 2 ranks agree.
+TEST(Wall, RimPointsOnOneRankAndTwoRanksAgree)
+{
+  int nprocs, me;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+  const double dp = ring_spacing(61, RADIUS);
+  auto scene = disk_scene(61, "");
+  scene.insert(scene.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 3 0 0 1",
+                             "fix int all sphgran/integrate",
+                             "fix contact all sphgran/contact rim_points 2",
+                             "fix wall all sphgran/wall ylo " + std::to_string(-RADIUS + 0.1 * dp),
+                             "velocity all set 0.5 -0.5 NULL",
+                             "fix push all ave/time 1 1 1 f_wall[3] ave running"});
+  const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+  State serial(fields.size());
+  double serial_push = 0.0;
+  if (me == 0) {
+    Lammps lmp(MPI_COMM_SELF);
+    lmp.cmds(scene);
+    lmp.cmd("run 1500");
+    serial = state_of(lmp, fields);
+    serial_push = lmp.equal("f_push");
+  }
+  broadcast(serial, 0);
+  MPI_Bcast(&serial_push, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  scene.insert(scene.begin() + 4, "processors 2 1 1");
+  Lammps lmp(MPI_COMM_WORLD);
+  lmp.cmds(scene);
+  lmp.cmd("run 1500");
+  EXPECT_GT(serial_push, 0.0);
+  EXPECT_NEAR(lmp.equal("f_push"), serial_push, 1e-10 * serial_push);
+  const double worst = relative_difference(serial, state_of(lmp, fields));
+  EXPECT_LT(worst, 1e-10);
+  ::testing::Test::RecordProperty("wall_rim_points_one_vs_two_ranks", as_text(worst));
 }
 
 namespace {

@@ -424,9 +424,10 @@ void FixSPHGranContact::build_foreign_pairs()
    (counter-clockwise of a's outward normal) b is the nearest boundary
    particle of the same disk ahead of a, next the second, prev the nearest
    behind; "the same rim" means normals within 90 degrees and within
-   rim_reach (twice that for next). A segment is kept where a or b may
-   touch another disk before the next build; a rim particle with a complete
-   segment carries 1 / (N + 1) of its energy, its points the rest.
+   rim_reach (twice that for next). Foreign particles are listed where a or b may
+   touch another disk before the next build (fix sphgran/wall uses all
+   segments); a rim particle with a complete segment carries 1 / (N + 1)
+   of its energy, its points the rest.
 ------------------------------------------------------------------------- */
 
 void FixSPHGranContact::detect_rim()
@@ -514,8 +515,13 @@ void FixSPHGranContact::build_rim_segments()
     const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
     if (dx * dx + dy * dy >= reach_sq) continue;
     energy_share[a] = 1.0 / (rim_points + 1);
-    if (candidate[a] == 0.0 && candidate[b] == 0.0) continue;
+    // every complete segment (the walls use them all); foreign particles only
+    // where a or b may touch another disk
     segment_atoms.insert(segment_atoms.end(), {prev, a, b, next});
+    if (candidate[a] == 0.0 && candidate[b] == 0.0) {
+      segment_first.push_back((int) segment_j.size());
+      continue;
+    }
     // the foreign particles within a kernel support of any of the points
     // (within half the segment, plus 0.05 d of bulge, of its midpoint) until
     // the next build (a point moves at most 1.25 skin / 2, its weights'
@@ -741,7 +747,9 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
     // a point of the segment is no deeper than its ends plus the gap between
     // the arc and the other outline (s^2 / 2 R_eff, 0.06 d at 61 particles)
     // and the field's ripple (0.01 d): beyond RIM_SKIP d out, it has no energy
-    if (std::max(slots[a][DEEPEST], slots[parents[2]][DEEPEST]) < -RIM_SKIP) continue;
+    if (segment_first[s + 1] == segment_first[s] ||
+        std::max(slots[a][DEEPEST], slots[parents[2]][DEEPEST]) < -RIM_SKIP)
+      continue;
     const auto &pa = pair->particle(a);
     const double d_a = pair->particle_spacing(pa.type);
     const double touching_weight = pair->kernel(pa.type, pa.type).value(d_a);
@@ -844,7 +852,7 @@ void FixSPHGranContact::post_force_colour()
     if (candidate[i] == 0.0) continue;
     const auto &pi = pair->particle(i);
     const double d_i = pair->particle_spacing(pi.type);
-    const double share = rim_points > 0 ? energy_share[i] : 1.0;
+    const double share = energy_share_of(i);
     const Point point = {pi.x, pi.y, pi.vx, pi.vy};
     int nactive = 0;
     foreign_colours(point, &foreign_j[foreign_first[ii]], foreign_first[ii + 1] - foreign_first[ii],

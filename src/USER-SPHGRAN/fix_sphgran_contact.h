@@ -62,6 +62,14 @@ class FixSPHGranContact : public Fix {
   // unused) from unwrapped positions, on all ranks; collective
   std::vector<double> disk_centres();
 
+  // the rim points (rim_points N), for fix sphgran/wall: N, the rim
+  // segments of the last build (4 atoms each: prev, a, b, next; a owned,
+  // the others local or ghost) and each owned atom's share of a particle's
+  // energy (1, or 1 / (N + 1) on a rim with points)
+  int points_per_segment() const { return rim_points; }
+  const std::vector<int> &rim_segments() const { return segment_atoms; }
+  double energy_share_of(int i) const { return rim_points > 0 ? energy_share[i] : 1.0; }
+
  private:
   double threshold;        // colour below this marks a boundary particle
   double cos_critical;     // cos of the critical angle of Eq. 41

@@ -9,6 +9,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_sphgran_contact.h"
 #include "force.h"
 #include "input.h"
 #include "modify.h"
@@ -45,8 +46,9 @@ double inward_sign(int face)
 
 FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), have_previous(0), area_factor(1.0), mirror(0), force_flag(0),
-    pair(nullptr)
+    pair(nullptr), contact(nullptr)
 {
+  comm_reverse = 2;
   vector_flag = 1;
   size_vector = 2 * NFACES;
   global_freq = 1;
@@ -126,6 +128,22 @@ void FixSPHGranWall::init()
       error->all(FLERR, "Fix sphgran/wall: variable {} for wall {} must be equal-style",
                  variable_name[k], face_names[k]);
   }
+  // the rim points of fix sphgran/contact act on the walls too; their
+  // segments are built in that fix's post_force, which must come first
+  contact = nullptr;
+  int wall_index = -1, contact_index = -1;
+  const auto &fixes = modify->get_fix_list();
+  for (int n = 0; n < (int) fixes.size(); n++) {
+    if (fixes[n] == this) wall_index = n;
+    if (!contact && utils::strmatch(fixes[n]->style, "^sphgran/contact$")) {
+      contact = dynamic_cast<FixSPHGranContact *>(fixes[n]);
+      contact_index = n;
+    }
+  }
+  if (contact && contact->points_per_segment() > 0 && !mirror && contact_index > wall_index)
+    error->all(FLERR, "Fix sphgran/wall {} uses the rim points of fix sphgran/contact {}: define "
+                      "the contact fix before the wall fix",
+               id, contact->id);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -195,14 +213,7 @@ void FixSPHGranWall::setup(int vflag)
   post_force(vflag);
 }
 
-/* ----------------------------------------------------------------------
-   the contact law of Eq. 36 and 42-43 against a rigid counterface
-   (E, rho c -> infinity). Colour law: the wall is a flat rigid body whose
-   colour at distance z is that of a half-plane (HalfPlaneColour2D); it has
-   no particles of its own, so the particle carries the whole traction.
-   Mirror law: between particle i and its mirror image behind the wall
-   (distance 2z, velocity mirrored about the moving wall).
-------------------------------------------------------------------------- */
+/* ---------------------------------------------------------------------- */
 
 void FixSPHGranWall::post_force(int /*vflag*/)
 {
@@ -211,57 +222,151 @@ void FixSPHGranWall::post_force(int /*vflag*/)
     check_placement();
   }
   double **x = atom->x, **f = atom->f, **vest = atom->vest;
-  const int *mask = atom->mask, *type = atom->type;
-  const HalfPlaneColour2D &half_plane = HalfPlaneColour2D::instance();
+  const int *mask = atom->mask;
   force_flag = 0;
   for (int k = 0; k < NFACES; k++) wall_force[k] = wall_moment[k] = 0.0;
   pushes.clear();
+  const bool points = !mirror && contact && contact->points_per_segment() > 0;
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const int itype = type[i];
-    const double d0 = pair->particle_spacing(itype);
-    const CubicSpline2D &kernel = pair->kernel(itype, itype);
-    const Material &mat = pair->material(itype);
-    const PenaltyParameters penalty =
-        rigid_penalty_parameters(pair->density(i), pair->sound_speed(i), mat.E, d0);
+    const double share = points ? contact->energy_share_of(i) : 1.0;
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
+      const double distance = (x[i][k / 2] - position[k]) * inward_sign(k);    // inside
+      const double push = share * wall_push(i, k, distance, {vest[i][0], vest[i][1]});
+      if (push <= 0.0) continue;
       const Vec2 n_w = inward[k];
-      const double s = (x[i][k / 2] - position[k]) * inward_sign(k);    // distance inside
-      // both laws: the outline reaches the wall at s = d0/2 (the colour
-      // falls with s, so no penetration beyond)
-      if (s >= 0.5 * d0) continue;
-      const Vec2 v_i = {vest[i][0], vest[i][1]};
-      const double approach = speed[k] * inward_sign(k) - dot(v_i, n_w);
-      double push = 0.0;
-      if (mirror) {
-        const Vec2 r_mirror = {-2.0 * s * n_w.x, -2.0 * s * n_w.y};
-        const Vec2 n_av = {-n_w.x, -n_w.y};
-        const Vec2 v_mirror = {v_i.x + 2.0 * approach * n_w.x, v_i.y + 2.0 * approach * n_w.y};
-        const double depth = penetration(d0, d0, r_mirror, n_av);
-        const double rate = penetration_rate(v_i, v_mirror, n_av);
-        const double traction = contact_traction(depth, rate, penalty);
-        if (traction <= 0.0) continue;
-        push = traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * s);
-      } else {
-        const ColourReference ref = {
-            half_plane.colour(0.5 * d0 * kernel.inv_h),
-            half_plane.line_density(0.5 * d0 * kernel.inv_h) * kernel.inv_h, d0};
-        const double slope = half_plane.line_density(s * kernel.inv_h) * kernel.inv_h;
-        const double depth = colour_penetration(half_plane.colour(s * kernel.inv_h), ref, d0);
-        const double traction = contact_traction(depth, approach * slope / ref.slope, penalty);
-        if (traction <= 0.0) continue;
-        push = colour_force_coefficient(traction, area_factor * d0, pair->volume(i),
-                                        kernel.value(d0), 1.0, ref) *
-            slope;
-      }
       f[i][0] += push * n_w.x;
       f[i][1] += push * n_w.y;
       wall_force[k] += push;
       wall_moment[k] += push * x[i][k < 2 ? 1 : 0];
       pushes.push_back({i, k, push * n_w.x, push * n_w.y});
     }
+  }
+  if (points) rim_point_pushes();
+}
+
+/* ----------------------------------------------------------------------
+   the push (N per unit thickness, along the wall's inward normal; 0 where
+   none) of wall `face` on particle i, or on a point of i's rim segment,
+   `distance` inside the wall and moving at `velocity`: the contact law of
+   Eq. 36 and 42-43 against a rigid counterface (E, rho c -> infinity).
+   Colour law: the wall is a flat rigid body whose colour at distance z is
+   that of a half-plane (HalfPlaneColour2D); it has no particles of its
+   own, so the particle carries the whole traction. Mirror law: between
+   particle i and its mirror image behind the wall (distance 2z, velocity
+   mirrored about the moving wall).
+------------------------------------------------------------------------- */
+
+double FixSPHGranWall::wall_push(int i, int face, double distance, const Vec2 &velocity) const
+{
+  const int itype = atom->type[i];
+  const double d0 = pair->particle_spacing(itype);
+  // both laws: the outline reaches the wall at distance d0/2 (the colour
+  // falls with distance, so no penetration beyond)
+  if (distance >= 0.5 * d0) return 0.0;
+  const CubicSpline2D &kernel = pair->kernel(itype, itype);
+  const PenaltyParameters penalty = rigid_penalty_parameters(
+      pair->density(i), pair->sound_speed(i), pair->material(itype).E, d0);
+  const Vec2 n_w = inward[face];
+  const double approach = speed[face] * inward_sign(face) - dot(velocity, n_w);
+  if (mirror) {
+    const Vec2 r_mirror = {-2.0 * distance * n_w.x, -2.0 * distance * n_w.y};
+    const Vec2 n_av = {-n_w.x, -n_w.y};
+    const Vec2 v_mirror = {velocity.x + 2.0 * approach * n_w.x, velocity.y + 2.0 * approach * n_w.y};
+    const double traction = contact_traction(penetration(d0, d0, r_mirror, n_av),
+                                             penetration_rate(velocity, v_mirror, n_av), penalty);
+    return traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * distance);
+  }
+  const HalfPlaneColour2D &half_plane = HalfPlaneColour2D::instance();
+  const ColourReference ref = {half_plane.colour(0.5 * d0 * kernel.inv_h),
+                               half_plane.line_density(0.5 * d0 * kernel.inv_h) * kernel.inv_h, d0};
+  const double slope = half_plane.line_density(distance * kernel.inv_h) * kernel.inv_h;
+  const double depth = colour_penetration(half_plane.colour(distance * kernel.inv_h), ref, d0);
+  const double traction = contact_traction(depth, approach * slope / ref.slope, penalty);
+  return colour_force_coefficient(traction, area_factor * d0, pair->volume(i), kernel.value(d0),
+                                  1.0, ref) *
+      slope;
+}
+
+/* ----------------------------------------------------------------------
+   the rim points of fix sphgran/contact (rim_points N) against the walls:
+   each point on the Catmull-Rom curve of its segment (sphgran_contact.h)
+   gets 1 / (N + 1) of a particle's push, which acts on the segment's four
+   particles by the curve's weights (force and moment exact); ghosts'
+   shares return to their owners. A segment whose ends are both more than
+   0.6 d0 inside the container is skipped: its points lie within 0.04 d0
+   (the chord's sagitta) of the arc between them, beyond the d0/2 of reach.
+------------------------------------------------------------------------- */
+
+void FixSPHGranWall::rim_point_pushes()
+{
+  double **x = atom->x, **vest = atom->vest;
+  const int *mask = atom->mask, *type = atom->type;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int npoints = contact->points_per_segment();
+  const std::vector<int> &segments = contact->rim_segments();
+  const double share = 1.0 / (npoints + 1);
+  if ((int) rim_force.size() < 2 * nall) rim_force.resize(2 * nall);
+  std::fill(rim_force.begin(), rim_force.begin() + 2 * nall, 0.0);
+
+  for (size_t s = 0; s + 3 < segments.size(); s += 4) {
+    const int *parents = &segments[s];
+    const int a = parents[1], b = parents[2];
+    if (!(mask[a] & groupbit)) continue;
+    const double d0 = pair->particle_spacing(type[a]);
+    for (int k = 0; k < NFACES; k++) {
+      if (!active[k]) continue;
+      const int axis = k / 2;
+      const double sign = inward_sign(k);
+      if (std::min(x[a][axis], x[b][axis]) * sign - position[k] * sign >= 0.6 * d0) continue;
+      for (int p = 1; p <= npoints; p++) {
+        double beta[4];
+        catmull_rom_weights((double) p / (npoints + 1), beta);
+        double point[2] = {0.0, 0.0};
+        Vec2 velocity = {0.0, 0.0};
+        for (int m = 0; m < 4; m++) {
+          point[0] += beta[m] * x[parents[m]][0];
+          point[1] += beta[m] * x[parents[m]][1];
+          velocity.x += beta[m] * vest[parents[m]][0];
+          velocity.y += beta[m] * vest[parents[m]][1];
+        }
+        const double push = share * wall_push(a, k, (point[axis] - position[k]) * sign, velocity);
+        if (push <= 0.0) continue;
+        const Vec2 n_w = inward[k];
+        for (int m = 0; m < 4; m++) {
+          rim_force[2 * parents[m]] += beta[m] * push * n_w.x;
+          rim_force[2 * parents[m] + 1] += beta[m] * push * n_w.y;
+        }
+        wall_force[k] += push;
+        wall_moment[k] += push * point[k < 2 ? 1 : 0];
+        pushes.push_back({a, k, push * n_w.x, push * n_w.y});
+      }
+    }
+  }
+  comm->reverse_comm(this);
+  double **f = atom->f;
+  for (int i = 0; i < nlocal; i++) {
+    f[i][0] += rim_force[2 * i];
+    f[i][1] += rim_force[2 * i + 1];
+  }
+}
+
+int FixSPHGranWall::pack_reverse_comm(int n, int first, double *buf)
+{
+  for (int i = first, m = 0; i < first + n; i++) {
+    buf[m++] = rim_force[2 * i];
+    buf[m++] = rim_force[2 * i + 1];
+  }
+  return 2 * n;
+}
+
+void FixSPHGranWall::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  for (int k = 0, m = 0; k < n; k++) {
+    rim_force[2 * list[k]] += buf[m++];
+    rim_force[2 * list[k] + 1] += buf[m++];
   }
 }
 

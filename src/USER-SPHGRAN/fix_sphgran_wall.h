@@ -13,6 +13,8 @@ FixStyle(sphgran/wall,FixSPHGranWall);
 
 #include "fix.h"
 
+#include "sphgran_contact.h"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +36,8 @@ class FixSPHGranWall : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
 
   // Eq. 44 from the wall forces: sigma_xx, sigma_yy, sigma_xy (tension
   // positive) of the container, and its area; collective
@@ -66,9 +70,13 @@ class FixSPHGranWall : public Fix {
   std::vector<Push> pushes;    // of the last step, for the contact-network stress
   int force_flag;
   class PairSPHGranElastic *pair;
+  class FixSPHGranContact *contact;    // its rim points, where it has them
+  std::vector<double> rim_force;       // x, y per atom and ghost, until the reverse comm
 
   void update_positions(bool first);
   void check_placement();
+  double wall_push(int i, int face, double distance, const SPHGRAN::Vec2 &velocity) const;
+  void rim_point_pushes();
 };
 
 }    // namespace LAMMPS_NS
