@@ -12,6 +12,7 @@ sigma(0) = sum_j V_j sigma_j W(r_j) / sum_j V_j W(r_j), h = 1.5 dp.
 Prints the errors against sigma_xx = +2F/(pi D), sigma_yy = -6F/(pi D) and
 plots them against the number of particles per disk.
 """
+import argparse
 import math
 import sys
 
@@ -62,11 +63,12 @@ def centre_stress(n):
     return force, num_xx / den, num_yy / den
 
 
-def main(argv):
-    if len(argv) < 3:
-        print(__doc__, file=sys.stderr)
-        return 2
-    sizes = [int(a) for a in argv[2:]]
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("figure", help="PNG to write")
+    parser.add_argument("sizes", nargs="+", type=int, help="particles per disk of the runs to read")
+    args = parser.parse_args(argv)
+    sizes = args.sizes
     diameter = 2 * RADIUS
     errors_xx, errors_yy = [], []
     print("| particles | F (N/m) | sigma_xx (MPa) | 2F/(pi D) | error | sigma_yy (MPa) | -6F/(pi D) | error |")
@@ -94,10 +96,10 @@ def main(argv):
     ax.set_yticks([5, 10, 20, 50, 100])
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(argv[1], dpi=120)
-    print(f"wrote {argv[1]}")
+    fig.savefig(args.figure, dpi=120)
+    print(f"wrote {args.figure}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(main())

@@ -7,6 +7,7 @@ read from the 'dt' line the deck writes next to it (dt.txt) or given as
 LABEL=tip.dat:dt. Prints, per file, the period from the zero crossings of the
 deflection and the ratio of the last to the first peak.
 """
+import argparse
 import sys
 
 import matplotlib
@@ -29,12 +30,13 @@ def analyse(time, y):
     return period, decay, len(peaks)
 
 
-def main(argv):
-    if len(argv) < 3:
-        print(__doc__, file=sys.stderr)
-        return 2
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("figure", help="PNG to write")
+    parser.add_argument("series", nargs="+", help="LABEL=tip.dat:dt")
+    args = parser.parse_args(argv)
     fig, ax = plt.subplots(figsize=(8, 4))
-    for item in argv[2:]:
+    for item in args.series:
         label, spec = item.split("=", 1)
         path, dt = spec.split(":")
         data = np.loadtxt(path, comments="#")
@@ -49,10 +51,10 @@ def main(argv):
     ax.set_title("oscillating plate, L = 0.2 m, H = 0.02 m")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(argv[1], dpi=120)
-    print(f"wrote {argv[1]}")
+    fig.savefig(args.figure, dpi=120)
+    print(f"wrote {args.figure}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(main())
