@@ -6,7 +6,7 @@
 # count, the same output file; 1 and 2 ranks give the same curves within
 # plotting accuracy (1% of each observable's range), for SPH and the DEM twin.
 # The default colour contact law (with it 7-particle disks jam; SPH on 1
-# and 2 ranks gives identical series).
+# and 2 ranks gives identical series), and the same with rim points.
 #   tools/reproduce_jamming.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,6 +33,11 @@ done
 "${compare[@]}" --exact sph.1.a.dat sph.1.b.dat
 "${two[@]}" -in in.jamming "${scene[@]}" -log none -screen none && mv jamming.dat sph.2.dat
 "${compare[@]}" sph.1.a.dat sph.2.dat --tolerance 0.01
+# with rim points on disks and walls (their forces on ghosts go back by
+# reverse comm): 1 and 2 ranks give the same series to the bit
+"$lmp" -in in.jamming "${scene[@]}" -var rim_points 2 -log none -screen none && mv jamming.dat rim.1.dat
+"${two[@]}" -in in.jamming "${scene[@]}" -var rim_points 2 -log none -screen none && mv jamming.dat rim.2.dat
+"${compare[@]}" --exact rim.1.dat rim.2.dat
 
 cd "$work/jamming-dem"
 stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
