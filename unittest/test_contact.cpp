@@ -397,57 +397,65 @@ TEST(Wall, NormalImpactBalancesTheWallImpulse)
 namespace {
 
 // one resting disk (turned by `turn` degrees) pressed `overlap` dp into a
-// wall ylo: the wall's push and the torque about the disk's centre
+// wall (face xlo, xhi, ylo or yhi): the wall's push and the torque about
+// the disk's centre
 struct WallPress {
-  double fy, torque;
+  double push, torque;
 };
 
-WallPress pressed_on_wall(int particles, double overlap, double turn, const std::string &options)
+WallPress pressed_on_wall(int particles, const std::string &face, double overlap, double turn,
+                          const std::string &options)
 {
   const double dp = ring_spacing(particles, RADIUS);
+  const bool hi = face[1] == 'h';
+  const double position = (hi ? 1.0 : -1.0) * (RADIUS - overlap * dp);
   Lammps lmp;
   lmp.cmds(disk_scene(particles, ""));
   lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
             "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
-            "fix wall all sphgran/wall ylo " + std::to_string(-RADIUS + overlap * dp), "run 0"});
-  return {lmp.equal("fcm(all,y)"), lmp.equal("torque(all,z)")};
+            "fix wall all sphgran/wall " + face + " " + std::to_string(position), "run 0"});
+  const double force = lmp.equal(std::string("fcm(all,") + face[0] + ")");
+  return {hi ? -force : force, lmp.equal("torque(all,z)")};
 }
 
 }    // namespace
 
-// A disk pressed on a wall at 12 registrations across one rim spacing: on
-// the particles alone the push misses the centre (torque up to 0.078 F_n R
-// at 0.05 dp, 0.022 at 0.15 dp) and varies by -27%..+25% of its mean at
-// 0.05 dp; with the contact's rim points (which the wall uses too) the
-// torque is below 0.01 F_n R and F_n within 10% of its mean (measured 0.0056
-// and 2.4% at most).
+// A disk pressed on each of the four walls at 12 registrations across one
+// rim spacing: on the particles alone the push misses the centre (torque
+// up to 0.078 F_n R at 0.05 dp, 0.022 at 0.15 dp) and varies by -27%..+25%
+// of its mean at 0.05 dp; with the contact's rim points (which the wall
+// uses too) the torque is below 0.01 F_n R and F_n within 10% of its mean
+// (measured 0.0056 and 2.4% at most, the same on every face).
 TEST(Wall, RimPointsCentreThePush)
 {
   const int particles = 61;
   const double rim_spacing = 60.0 / outer_ring(particles);
-  for (const std::string options : {"", "rim_points 2"})
-    for (double overlap : {0.05, 0.15}) {
-      std::vector<double> push;
-      double worst_torque = 0.0;
-      for (int k = 0; k < 12; k++) {
-        const WallPress w = pressed_on_wall(particles, overlap, rim_spacing * k / 12.0, options);
-        EXPECT_GT(w.fy, 0.0) << overlap << " " << options;
-        push.push_back(w.fy);
-        worst_torque = std::max(worst_torque, std::fabs(w.torque) / (w.fy * RADIUS));
+  for (const std::string face : {"xlo", "xhi", "ylo", "yhi"})
+    for (const std::string options : {"", "rim_points 2"})
+      for (double overlap : {0.05, 0.15}) {
+        std::vector<double> push;
+        double worst_torque = 0.0;
+        for (int k = 0; k < 12; k++) {
+          const WallPress w =
+              pressed_on_wall(particles, face, overlap, rim_spacing * k / 12.0, options);
+          EXPECT_GT(w.push, 0.0) << face << " " << overlap << " " << options;
+          push.push_back(w.push);
+          worst_torque = std::max(worst_torque, std::fabs(w.torque) / (w.push * RADIUS));
+        }
+        double mean = 0.0;
+        for (double f : push) mean += f / push.size();
+        const auto range = std::minmax_element(push.begin(), push.end());
+        if (!options.empty()) {
+          EXPECT_LE(worst_torque, 0.01) << face << " " << overlap;
+          EXPECT_GT(*range.first / mean, 0.9) << face << " " << overlap;
+          EXPECT_LT(*range.second / mean, 1.1) << face << " " << overlap;
+        }
+        const std::string tag = face + "_" + std::to_string((int) (overlap * 100)) +
+            (options.empty() ? "" : "_rim_points_2");
+        ::testing::Test::RecordProperty("wall_torque_over_FnR_" + tag, as_text(worst_torque));
+        ::testing::Test::RecordProperty("wall_Fn_min_over_mean_" + tag, as_text(*range.first / mean));
+        ::testing::Test::RecordProperty("wall_Fn_max_over_mean_" + tag, as_text(*range.second / mean));
       }
-      double mean = 0.0;
-      for (double f : push) mean += f / push.size();
-      const auto range = std::minmax_element(push.begin(), push.end());
-      if (!options.empty()) {
-        EXPECT_LE(worst_torque, 0.01) << overlap;
-        EXPECT_GT(*range.first / mean, 0.9) << overlap;
-        EXPECT_LT(*range.second / mean, 1.1) << overlap;
-      }
-      const std::string tag = std::to_string((int) (overlap * 100)) + (options.empty() ? "" : "_rim_points_2");
-      ::testing::Test::RecordProperty("wall_torque_over_FnR_" + tag, as_text(worst_torque));
-      ::testing::Test::RecordProperty("wall_Fn_min_over_mean_" + tag, as_text(*range.first / mean));
-      ::testing::Test::RecordProperty("wall_Fn_max_over_mean_" + tag, as_text(*range.second / mean));
-    }
 }
 
 // The wall needs the contact fix's rim segments of the same step.

@@ -320,7 +320,9 @@ void FixSPHGranWall::rim_point_pushes()
       if (!active[k]) continue;
       const int axis = k / 2;
       const double sign = inward_sign(k);
-      if (std::min(x[a][axis], x[b][axis]) * sign - position[k] * sign >= 0.6 * d0) continue;
+      const double nearer_end =
+          std::min((x[a][axis] - position[k]) * sign, (x[b][axis] - position[k]) * sign);
+      if (nearer_end >= 0.6 * d0) continue;
       for (int p = 1; p <= npoints; p++) {
         double beta[4];
         catmull_rom_weights((double) p / (npoints + 1), beta);
