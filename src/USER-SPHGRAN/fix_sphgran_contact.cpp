@@ -767,8 +767,7 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
       }
       foreign_colours(point, carriers, segment_first[s + 1] - segment_first[s],
                       [&](tagint disk, double colour, double rate, int nearest, int begin, int end) {
-        const ColourReference ref = {reference_colour[disk], reference_slope[disk],
-                                     reference_diameter[disk]};
+        const ColourReference ref = reference_of(disk);
         const double depth = colour_penetration(colour, ref, d_a);
         if (depth <= 0.0) return;
         deepest = std::max(deepest, depth / d_a);
@@ -857,8 +856,7 @@ void FixSPHGranContact::post_force_colour()
     int nactive = 0;
     foreign_colours(point, &foreign_j[foreign_first[ii]], foreign_first[ii + 1] - foreign_first[ii],
                     [&](tagint disk, double colour, double rate, int nearest, int, int) {
-      const ColourReference ref = {reference_colour[disk], reference_slope[disk],
-                                   reference_diameter[disk]};
+      const ColourReference ref = reference_of(disk);
       const double depth = colour_penetration(colour, ref, d_i);
       slots[i][DEEPEST] = std::max(slots[i][DEEPEST], depth / d_i);
       if (depth <= 0.0) return;

@@ -12,6 +12,7 @@ FixStyle(sphgran/contact,FixSPHGranContact);
 #define LMP_FIX_SPHGRAN_CONTACT_H
 
 #include "fix.h"
+#include "sphgran_contact.h"
 
 #include <vector>
 
@@ -100,6 +101,10 @@ class FixSPHGranContact : public Fix {
   static constexpr int SLOT_COLUMNS = 2 * NSLOT + 1;
   static constexpr double RIM_SKIP = 0.15;    // rim points skipped where both ends are this far out (d)
   std::vector<double> reference_colour, reference_slope, reference_diameter;
+  SPHGRAN::ColourReference reference_of(tagint disk) const
+  {
+    return {reference_colour[disk], reference_slope[disk], reference_diameter[disk]};
+  }
   double **slots;
   double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;
