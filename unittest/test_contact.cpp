@@ -613,23 +613,25 @@ TEST(Contact, OverlappingDisksAreWarnedAbout)
   }
 }
 
-// Two disks in contact continue across a restart file as if the run had
-// not stopped: the colour law's reference colours come from the file (the
+// Two disks in contact continue across a restart file written during the
+// run as if the run had not stopped: the colour law's reference colours come from the file (the
 // disks are deformed when it is written, so recomputing them would not do).
 TEST(Contact, ColourLawContinuesAcrossRestart)
 {
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
   for (const std::string options : {"", "rim_points 2"}) {
-    const std::string file = "sphgran_contact_restart." + std::to_string(nprocs) +
-        (options.empty() ? "" : ".rim") + ".bin";
+    // written at step 2300 of the 2600 ('*' is the step)
+    const std::string stem = "sphgran_contact_restart." + std::to_string(nprocs) +
+        (options.empty() ? "" : ".rim");
+    const std::string root = stem + ".*.bin", file = stem + ".2300.bin";
     const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
     State continued, restarted;
     double touching;
     {
       Lammps lmp;
       lmp.cmds(two_disks(1.0, 0.3 * RADIUS, 61, options));
-      lmp.cmds({"run 2300", "write_restart " + file, "run 300"});
+      lmp.cmds({"restart 2300 " + root, "run 2600"});
       touching = lmp.equal("f_contact[1]");
       continued = state_of(lmp, fields);
     }
@@ -647,10 +649,10 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
 }
 
 // The cyclic waveform drives a wall through a variable and continues across
-// a restart file as if the run had not stopped.
+// a restart file written during the run as if the run had not stopped.
 TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
 {
-  const std::string file = "sphgran_cyclic_test.bin";
+  const std::string file = "sphgran_cyclic_test.150.bin";
   const std::vector<std::string> protocol = {
       "fix cyc all sphgran/cyclic amplitude 1e-4 speed 5 hold 1e-5 cycles 2",
       "variable xhi equal 0.0031-f_cyc[1]", "fix wall all sphgran/wall xhi v_xhi"};
@@ -661,7 +663,7 @@ TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
     lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
               "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
     lmp.cmds(protocol);
-    lmp.cmds({"run 150", "write_restart " + file, "run 100"});
+    lmp.cmds({"restart 150 sphgran_cyclic_test.*.bin", "run 250"});
     // 250 steps of 1e-7 s: compressing for 2e-5 s, then holding
     EXPECT_NEAR(lmp.equal("f_cyc[1]"), 1e-4, 1e-12);
     EXPECT_EQ(lmp.equal("f_cyc[4]"), 2.0);
@@ -679,7 +681,7 @@ TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
     restarted_force = lmp.equal("f_wall[2]");
   }
   EXPECT_DOUBLE_EQ(restarted_position, continued_position);
-  EXPECT_NEAR(restarted_force, continued_force, 1e-9 * std::fabs(continued_force) + 1e-12);
+  EXPECT_NEAR(restarted_force, continued_force, 1e-12 * std::fabs(continued_force));
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (me == 0) std::remove(file.c_str());

@@ -63,26 +63,61 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
   ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference", as_text(diff));
 }
 
-// A run continued from a restart file matches the same run continued in one
-// session (both re-evaluate forces at the start of a run) to round-off.
+// A run continued from a restart file, or by a second run command, matches
+// the same run done at once (the restart file carries the last step's
+// forces, XSPH velocities and vest, which a setup would not reproduce).
 TEST(Restart, ContinuesAsIfNotStopped)
 {
   // one file per rank count: ctest runs this test on 1 and on 2 ranks at once
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  const std::string file = "sphgran_restart_test." + std::to_string(nprocs) + ".bin";
-  State continued, restarted;
+  const std::string file = "sphgran_restart_test." + std::to_string(nprocs) + ".*.bin";
+  State at_once, in_two_runs, restarted;
   {
     Lammps lmp;
     lmp.cmds(three_disks());
-    lmp.cmds({"run 50", "write_restart " + file, "run 50"});
-    continued = state_of(lmp);
+    lmp.cmds({"restart 50 " + file, "run 100"});
+    at_once = state_of(lmp);
   }
   {
     Lammps lmp;
-    lmp.cmds({"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
+    lmp.cmds(three_disks());
+    lmp.cmds({"run 50", "run 50"});
+    in_two_runs = state_of(lmp);
+  }
+  const std::string at_50 = "sphgran_restart_test." + std::to_string(nprocs) + ".50.bin";
+  {
+    Lammps lmp;
+    lmp.cmds({"read_restart " + at_50, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
               "run 50"});
     restarted = state_of(lmp);
   }
-  expect_restart_continues(continued, restarted, file);
+  // a setup rebuilds the neighbour lists and sorts the atoms: sums in
+  // another order, round-off apart
+  EXPECT_LT(relative_difference(at_once, in_two_runs), 1e-12);
+  expect_restart_continues(at_once, restarted, at_50);
+  int me;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  if (me == 0) std::remove(("sphgran_restart_test." + std::to_string(nprocs) + ".100.bin").c_str());
+}
+
+// A run after the velocities were set anew starts from them: its setup's
+// force evaluation sees vest = v; a run that continues keeps the last
+// step's vest (the predicted velocity, not v).
+TEST(Restart, NewVelocitiesStartAfresh)
+{
+  auto vest_is_v = [](Lammps &lmp) {
+    const auto *atom = lmp.lmp->atom;
+    int same = 1, all;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->vest[i][0] != atom->v[i][0] || atom->vest[i][1] != atom->v[i][1]) same = 0;
+    MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    return all == 1;
+  };
+  Lammps lmp;
+  lmp.cmds(three_disks());
+  lmp.cmds({"run 50", "run 0"});
+  EXPECT_FALSE(vest_is_v(lmp));
+  lmp.cmds({"velocity all set 0.5 0.0 0.0", "run 0"});
+  EXPECT_TRUE(vest_is_v(lmp));
 }

@@ -18,7 +18,8 @@ using namespace FixConst;
 ------------------------------------------------------------------------- */
 
 FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), start_time(0.0)
+    Fix(lmp, narg, arg), start_time(0.0), restored(0), restored_elapsed(0.0),
+    restored_step(0.0)
 {
   scalar_flag = 1;
   vector_flag = 1;
@@ -79,7 +80,22 @@ int FixSPHGranCyclic::setmask()
 
 double FixSPHGranCyclic::elapsed() const
 {
+  if (restored) return restored_elapsed + (update->ntimestep - restored_step) * update->dt;
   return update->atime + (update->ntimestep - update->atimestep) * update->dt - start_time;
+}
+
+/* ----------------------------------------------------------------------
+   a restart file gives the protocol's time at its step; from the first run
+   on, the clock is LAMMPS' (which, for a file written during a run, starts
+   at the time of that run's start: update->init resets atimestep)
+------------------------------------------------------------------------- */
+
+void FixSPHGranCyclic::init()
+{
+  if (!restored) return;
+  const double elapsed_now = elapsed();
+  restored = 0;
+  start_time = update->atime + (update->ntimestep - update->atimestep) * update->dt - elapsed_now;
 }
 
 // the inward wall travel
@@ -103,14 +119,19 @@ double FixSPHGranCyclic::compute_vector(int n)
 
 void FixSPHGranCyclic::write_restart(FILE *fp)
 {
+  const double list[2] = {elapsed(), (double) update->ntimestep};
   if (comm->me == 0) {
-    const int size = sizeof(double);
+    const int size = 2 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(&start_time, sizeof(double), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
   }
 }
 
 void FixSPHGranCyclic::restart(char *buf)
 {
-  memcpy(&start_time, buf, sizeof(double));
+  double list[2];
+  memcpy(list, buf, sizeof(list));
+  restored = 1;
+  restored_elapsed = list[0];
+  restored_step = list[1];
 }

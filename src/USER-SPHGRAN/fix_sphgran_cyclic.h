@@ -25,12 +25,17 @@ class FixSPHGranCyclic : public Fix {
   int setmask() override;
   double compute_scalar() override;
   double compute_vector(int) override;
+  void init() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
 
  private:
   SPHGRAN::CyclicProtocol protocol;
   double start_time;    // simulation time at which the first cycle starts
+  // from a restart file: the protocol's time at a step (LAMMPS' own clock
+  // restarts from the last run's start when a file was written mid-run)
+  int restored;
+  double restored_elapsed, restored_step;
 
   double elapsed() const;
 };

@@ -9,6 +9,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "modify.h"
 #include "pair_sphgran_elastic.h"
 #include "update.h"
@@ -24,9 +25,13 @@ using namespace FixConst;
 
 FixSPHGranIntegrate::FixSPHGranIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), courant(0.3), check_every(10), runaway_ratio(0.5),
-    stable_dt(0.0), warned(0), pair(nullptr)
+    stable_dt(0.0), warned(0), pair(nullptr), last_step(nullptr), carried(0),
+    carried_signature(0.0), continuing(0), first_step(0)
 {
   time_integrate = 1;
+  restart_global = 1;
+  restart_peratom = 1;
+  create_attribute = 1;
   scalar_flag = 1;
   vector_flag = 1;
   size_vector = 3;
@@ -55,6 +60,19 @@ FixSPHGranIntegrate::FixSPHGranIntegrate(LAMMPS *lmp, int narg, char **arg) :
     }
     iarg += 2;
   }
+  FixSPHGranIntegrate::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGranIntegrate::~FixSPHGranIntegrate()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(last_step);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -79,13 +97,33 @@ void FixSPHGranIntegrate::init()
                       "particle's density, stress and energy evolve");
   reset_dt();
 
-  // the force evaluation of the setup sees the velocities as they are
+  // a run that does not continue a last step: the force evaluation of the
+  // setup sees the velocities as they are
+  const double signature = velocity_signature();
+  continuing = carried &&
+      std::fabs(signature - carried_signature) <= 1.0e-10 * std::fabs(carried_signature);
+  if (continuing) return;
   double **v = atom->v, **vest = atom->vest;
   for (int i = 0; i < atom->nlocal; i++) {
     vest[i][0] = v[i][0];
     vest[i][1] = v[i][1];
     vest[i][2] = v[i][2];
   }
+}
+
+/* ----------------------------------------------------------------------
+   the sum of |v_x| + |v_y| over all atoms: tells a run that continues the
+   last step from one whose velocities were set anew (round-off apart, the
+   order of the sum changes with the ranks' atoms)
+------------------------------------------------------------------------- */
+
+double FixSPHGranIntegrate::velocity_signature() const
+{
+  double **v = atom->v;
+  double local = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) local += std::fabs(v[i][0]) + std::fabs(v[i][1]);
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -100,6 +138,10 @@ void FixSPHGranIntegrate::reset_dt()
 
 void FixSPHGranIntegrate::setup(int /*vflag*/)
 {
+  // a new run starts from the setup's forces; a continued one from its last
+  // step's (the setup's see full-step velocities and end-of-step volumes)
+  if (!continuing) keep_last_step();
+  first_step = 1;
   check_state();
   if (comm->me == 0)
     utils::logmesg(lmp,
@@ -116,8 +158,16 @@ void FixSPHGranIntegrate::initial_integrate(int /*vflag*/)
   double *esph = atom->esph, *desph = atom->desph;
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
-  double **xsph = pair->xsph_correction;
+  double **last = last_step;
   const int nlocal = atom->nlocal;
+  if (first_step && continuing) {
+    for (int i = 0; i < nlocal; i++) {
+      f[i][0] = last[i][FORCE_X];
+      f[i][1] = last[i][FORCE_Y];
+      desph[i] = last[i][ENERGY_RATE];
+    }
+  }
+  first_step = 0;
 
   // every particle's state evolves (a clamp outside the group carries
   // stress); only the group moves
@@ -128,7 +178,7 @@ void FixSPHGranIntegrate::initial_integrate(int /*vflag*/)
     for (int d = 0; d < 2; d++) {
       v[i][d] += dtfm * f[i][d];
       vest[i][d] = v[i][d] + dtfm * f[i][d];
-      x[i][d] += dtv * (v[i][d] + xsph[i][d]);
+      x[i][d] += dtv * (v[i][d] + last[i][XSPH_X + d]);
     }
   }
   pair->advance_state_in_next_compute(dtv);
@@ -152,8 +202,33 @@ void FixSPHGranIntegrate::final_integrate()
     v[i][1] += dtfm * f[i][1];
   }
   pair->advance_state_in_next_compute(0.0);
+  keep_last_step();
 
   if (update->ntimestep % check_every == 0) check_state();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranIntegrate::keep_last_step()
+{
+  double **xsph = pair->xsph_correction, **f = atom->f;
+  const double *desph = atom->desph;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *last = last_step[i];
+    last[XSPH_X] = xsph[i][0];
+    last[XSPH_Y] = xsph[i][1];
+    last[FORCE_X] = f[i][0];
+    last[FORCE_Y] = f[i][1];
+    last[ENERGY_RATE] = desph[i];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHGranIntegrate::post_run()
+{
+  carried = 1;
+  carried_signature = velocity_signature();
 }
 
 /* ----------------------------------------------------------------------
@@ -229,3 +304,84 @@ double FixSPHGranIntegrate::compute_vector(int n)
   return stable_dt > 0.0 ? update->dt / stable_dt : 0.0;
 }
 
+
+/* ----------------------------------------------------------------------
+   restart files carry the last step's vest (an atom field) and XSPH
+   velocity, and the velocities' signature
+------------------------------------------------------------------------- */
+
+void FixSPHGranIntegrate::write_restart(FILE *fp)
+{
+  const double list[2] = {1.0, velocity_signature()};
+  if (comm->me == 0) {
+    const int size = 2 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
+  }
+}
+
+void FixSPHGranIntegrate::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<const double *>(buf);
+  carried = list[0] > 0.0;
+  carried_signature = list[1];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixSPHGranIntegrate::memory_usage()
+{
+  return (double) NLAST * atom->nmax * sizeof(double);
+}
+
+void FixSPHGranIntegrate::grow_arrays(int nmax)
+{
+  memory->grow(last_step, nmax, NLAST, "sphgran/integrate:last_step");
+}
+
+void FixSPHGranIntegrate::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NLAST; k++) last_step[j][k] = last_step[i][k];
+}
+
+void FixSPHGranIntegrate::set_arrays(int i)
+{
+  for (int k = 0; k < NLAST; k++) last_step[i][k] = 0.0;
+}
+
+int FixSPHGranIntegrate::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NLAST; k++) buf[k] = last_step[i][k];
+  return NLAST;
+}
+
+int FixSPHGranIntegrate::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NLAST; k++) last_step[nlocal][k] = buf[k];
+  return NLAST;
+}
+
+int FixSPHGranIntegrate::pack_restart(int i, double *buf)
+{
+  buf[0] = NLAST + 1;    // LAMMPS' convention: the count, this value included
+  for (int k = 0; k < NLAST; k++) buf[k + 1] = last_step[i][k];
+  return NLAST + 1;
+}
+
+void FixSPHGranIntegrate::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  for (int k = 0; k < NLAST; k++) last_step[nlocal][k] = extra[nlocal][m + 1 + k];
+}
+
+int FixSPHGranIntegrate::maxsize_restart()
+{
+  return NLAST + 1;
+}
+
+int FixSPHGranIntegrate::size_restart(int /*nlocal*/)
+{
+  return NLAST + 1;
+}

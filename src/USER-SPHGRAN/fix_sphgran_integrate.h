@@ -23,18 +23,39 @@ namespace LAMMPS_NS {
 // e is kicked like v, with a rate from the predicted full-step velocity
 // (vest = v_n+1/2 + dt a_n / 2), so that kinetic plus internal energy has
 // no drift of first order in dt.
+// A run continues as if it had not stopped (a second run command, or a
+// restart file): the setup's force evaluation sees the full-step velocity
+// and density, not the step's vest, half-step velocity and start-of-step
+// volumes, so the last step's vest, XSPH velocity, force and energy rate
+// are kept (per atom, and in restart files) and drive the first step,
+// unless the velocities changed since (a velocity or set command).
 class FixSPHGranIntegrate : public Fix {
  public:
   FixSPHGranIntegrate(class LAMMPS *, int, char **);
+  ~FixSPHGranIntegrate() override;
 
   int setmask() override;
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
+  void post_run() override;
   void reset_dt() override;
   double compute_scalar() override;
   double compute_vector(int) override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int maxsize_restart() override;
+  int size_restart(int) override;
 
  private:
   double dtv, dtf;
@@ -44,8 +65,17 @@ class FixSPHGranIntegrate : public Fix {
   double stable_dt;        // h_min / (c_P + |v|)_max of the last check
   int warned;
   class PairSPHGranElastic *pair;
+  // per atom, of the last step: XSPH velocity, total force, energy rate
+  enum { XSPH_X, XSPH_Y, FORCE_X, FORCE_Y, ENERGY_RATE, NLAST };
+  double **last_step;
+  int carried;                 // vest and last_step are those of a last step
+  double carried_signature;    // velocity_signature() at that step
+  int continuing;              // this run continues that step
+  int first_step;              // the next initial_integrate is the run's first
 
   void check_state();
+  double velocity_signature() const;
+  void keep_last_step();
 };
 
 }    // namespace LAMMPS_NS
