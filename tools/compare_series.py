@@ -5,12 +5,32 @@ observable over the run, relative to that observable's range in the first
 file. Exits 1 when any exceeds the tolerance.
 
 Usage: compare_series.py A.dat B.dat [--tolerance 0.01] [--exact]
-  --exact   the files must be identical (same seed, same rank count)
+  --exact   the rows must be identical (same seed, same rank count, or a
+            run continued from restart files against the run done at once)
+Of a step repeated in a file (a continued run appends from the step it
+continued from) the first row counts.
 """
 import argparse
+import os
 import sys
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_jamming import series_rows  # noqa: E402
+
+
+def text_rows(path):
+    """The data lines, the first of each step."""
+    seen, rows = set(), []
+    for line in open(path):
+        if line.startswith("#") or not line.strip():
+            continue
+        step = line.split()[0]
+        if step not in seen:
+            seen.add(step)
+            rows.append(line)
+    return rows
 
 
 def main(argv=None):
@@ -21,12 +41,12 @@ def main(argv=None):
     parser.add_argument("--exact", action="store_true")
     args = parser.parse_args(argv)
     if args.exact:
-        same = open(args.a).read() == open(args.b).read()
-        print(f"compare_series: {args.a} and {args.b} {'identical' if same else 'differ'}")
+        a, b = text_rows(args.a), text_rows(args.b)
+        same = a == b
+        print(f"compare_series: {args.a} and {args.b} {'identical' if same else 'differ'} ({len(a)} and {len(b)} rows)")
         return 0 if same else 1
-    names = [line for line in open(args.a) if line.startswith("#")][-1].split()[1:]
-    a = np.loadtxt(args.a, comments="#", ndmin=2)
-    b = np.loadtxt(args.b, comments="#", ndmin=2)
+    names, a = series_rows(args.a)
+    _, b = series_rows(args.b)
     if a.shape != b.shape or not np.array_equal(a[:, 0], b[:, 0]):
         print(f"compare_series: {args.a} and {args.b} have different rows")
         return 1

@@ -9,8 +9,10 @@ stage_decks() {
   local example=$1
   shift
   for f in "$@"; do
+    # a new file, not the old one rewritten: a run still reading it goes on
     sed "s|\.\./disks/|$top/examples/disks/|; s|\.\./\.\./potentials/|$top/potentials/|; s|\.\./jamming/|$runs/jamming/|" \
-      "$top/examples/$example/$f" > "$f"
+      "$top/examples/$example/$f" > "$f.new"
+    mv "$f.new" "$f"
   done
 }
 

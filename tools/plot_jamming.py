@@ -37,13 +37,24 @@ COLUMNS = {"TimeStep": "step", "f_cyc[3]": "cycle", "f_cyc[4]": "stage", "c_phi[
            "c_phi[2]": "phi_sph", "c_z[1]": "z", "c_z[2]": "z_nr", "c_z[3]": "rattlers", "c_p[4]": "p_walls",
            "v_pwalls": "p_walls", "c_p[8]": "p_contacts", "v_pcontacts": "p_contacts",
            "c_p[12]": "p_total", "v_ptotal": "p_total", "f_contact[3]": "penetration", "v_overlap": "overlap", "c_order[1]": "psi6", "c_order[2]": "psi6_local",
-           "v_disk_speed": "disk_speed", "v_disk_spin": "disk_spin"}
+           "v_disk_speed": "disk_speed", "v_disk_spin": "disk_spin", "f_power": "wall_power",
+           "c_kinetic": "kinetic", "v_kinetic_energy": "kinetic"}
 STAGES = {1: "compress", 2: "hold", 3: "expand", 4: "hold"}
 
 
-def read_series(path):
+def series_rows(path):
+    """The header names and the rows of a fix ave/time file. A run continued
+    from a restart file (in.jamming -var continue_from) appends its rows,
+    starting with the step it continued from again: of a repeated step the
+    first row is kept."""
     header = [line for line in open(path) if line.startswith("#")][-1].split()[1:]
     data = np.loadtxt(path, comments="#", ndmin=2)
+    _, first = np.unique(data[:, 0], return_index=True)
+    return header, data[np.sort(first)]
+
+
+def read_series(path):
+    header, data = series_rows(path)
     return {COLUMNS[name]: data[:, k] for k, name in enumerate(header) if name in COLUMNS}
 
 
@@ -99,10 +110,11 @@ class Run:
         return sorted(set(int(c) for c in self.series["cycle"]) - {0})
 
 
-def onset(series):
-    """On the first compression: the first point with a non-rattler backbone,
-    and the first from which the backbone persists to full compression."""
-    first = np.flatnonzero((series["cycle"] == 1) & (series["stage"] == 1))
+def onset(series, cycle=1):
+    """On the compression of a cycle (the first by default): the first point
+    with a non-rattler backbone, and the first from which the backbone
+    persists to full compression."""
+    first = np.flatnonzero((series["cycle"] == cycle) & (series["stage"] == 1))
     backbone = series["z_nr"][first] > 0
     result = []
     if backbone.any():

@@ -55,6 +55,10 @@ add_test(NAME prepare_sweep
 add_test(NAME jamming_reproducible
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/reproduce_jamming.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/reproduce_jamming)
 
+# a jamming run in three pieces (restart files, 1 and 2 ranks) gives the run done at once
+add_test(NAME restart_chain
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/restart_chain.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/restart_chain)
+
 # a seconds-long subset of the benchmark suite (bench/ itself is not part of the tests)
 add_test(NAME bench_smoke
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_bench.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_bench)
