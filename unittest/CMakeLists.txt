@@ -26,7 +26,7 @@ add_test(NAME parallel_2_ranks
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe $<TARGET_FILE:test_parallel>)
 set_tests_properties(parallel_2_ranks PROPERTIES
                      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-add_test(NAME restart_1_rank COMMAND test_parallel --gtest_filter=Restart.*)
+add_test(NAME restart_newton_1_rank COMMAND test_parallel --gtest_filter=Restart.*:Newton.*)
 
 sphgran_lammps_test(test_errors test_errors.cpp)
 add_test(NAME bad_input COMMAND test_errors)

@@ -2,6 +2,8 @@
 // Run under mpirun -np 2: rank 0 also runs the serial reference alone.
 #include "sphgran_test.h"
 
+#include "force.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -120,4 +122,33 @@ TEST(Restart, NewVelocitiesStartAfresh)
   EXPECT_FALSE(vest_is_v(lmp));
   lmp.cmds({"velocity all set 0.5 0.0 0.0", "run 0"});
   EXPECT_TRUE(vest_is_v(lmp));
+}
+
+// The pair style's newton off branch (ghost pairs computed on both sides,
+// no reverse communication of the gradient sums) gives the same run as
+// newton on: the three disks, the third pressed into the first (overlap
+// 0.1 dp) and held there by the colour law with rim points, 100 steps; the
+// sums run in another order, so round-off apart.
+TEST(Newton, OffAndOnAgree)
+{
+  const double radius = 3.026e-3, dp = ring_spacing(61, radius);
+  State result[2];
+  for (int off = 0; off < 2; off++) {
+    Lammps lmp;
+    auto scene = three_disks();
+    scene.insert(scene.begin(), off ? "newton off" : "newton on");
+    for (auto &command : scene)
+      if (command.find("mol disk 3") != std::string::npos)
+        command = "create_atoms 0 single " + std::to_string(2.0 * radius - 0.1 * dp) +
+            " 0 0 mol disk 3 rotate 0 0 0 1";
+    scene.insert(scene.end(), "fix contact all sphgran/contact rim_points 2");
+    lmp.cmds(scene);
+    lmp.cmd("run 100");
+    EXPECT_EQ(lmp.lmp->force->newton_pair, off ? 0 : 1);
+    EXPECT_GT(lmp.equal("f_contact[1]"), 0.0);    // the comparison covers contact
+    result[off] = state_of(lmp);
+  }
+  const double diff = relative_difference(result[0], result[1]);
+  EXPECT_LT(diff, 1e-12);
+  ::testing::Test::RecordProperty("newton_off_vs_on_relative_difference", as_text(diff));
 }
