@@ -1,6 +1,10 @@
 // Elastic SPH bodies against known solutions (issue: elastic SPH disks).
 #include "sphgran_test.h"
 
+#include "atom.h"
+#include "compute.h"
+#include "modify.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -210,4 +214,49 @@ TEST(ElasticBody, ClampOutsideTheGroupCarriesStress)
   EXPECT_GT(clamp_stress, 1e5);
   ::testing::Test::RecordProperty("clamp_largest_strain", as_text(clamp_strain));
   ::testing::Test::RecordProperty("clamp_largest_sxx", as_text(clamp_stress));
+}
+
+// compute sphgran/stress/atom against the paper's equation of state written
+// out here (Eq. 27-32: p_H = a0 eta + b0 eta^2 + c0 eta^3 for eta > 0, with
+// a0 = rho0 c^2, b0 = a0 (1 + 2 (S - 1)), c0 = a0 (2 (S - 1) + 3 (S - 1)^2);
+// p = (1 - Gamma eta / 2) p_H + Gamma rho e) and sigma = s - p I (Eq. 4): a
+// disk compressed by 1% with e = 500 J/kg, then sheared for 50 steps so that
+// every particle has its own density, energy and deviatoric stress.
+TEST(StressAtom, TotalStressAndPressureOfEachParticle)
+{
+  const double c = 1190.0, S = 1.8, Gamma = 2.0;
+  const double a0 = RHO0 * c * c, b0 = a0 * (1.0 + 2.0 * (S - 1.0)),
+               c0 = a0 * (2.0 * (S - 1.0) + 3.0 * (S - 1.0) * (S - 1.0));
+  auto eos_pressure = [&](double rho, double e) {
+    const double eta = rho / RHO0 - 1.0;
+    const double hugoniot = eta > 0.0 ? a0 * eta + b0 * eta * eta + c0 * eta * eta * eta : a0 * eta;
+    return (1.0 - 0.5 * Gamma * eta) * hugoniot + Gamma * rho * e;
+  };
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, ""));
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
+            "set group all sph/rho " + std::to_string(1.01 * RHO0), "set group all sph/e 500",
+            "compute s all sphgran/stress/atom", "compute most all reduce max c_s[4]",
+            "compute least all reduce min c_s[4]", "run 0"});
+  const double uniform = eos_pressure(1.01 * RHO0, 500.0);
+  EXPECT_NEAR(lmp.equal("c_most"), uniform, 1e-12 * uniform);
+  EXPECT_NEAR(lmp.equal("c_least"), uniform, 1e-12 * uniform);
+
+  lmp.cmds({"variable shear atom 100*y", "velocity all set v_shear 0 NULL", "run 50"});
+  auto *compute = lmp.lmp->modify->get_compute_by_id("s");
+  compute->compute_peratom();
+  const auto *atom = lmp.lmp->atom;
+  double largest_shear = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double p = eos_pressure(atom->rho[i], atom->esph[i]);
+    const double *s = atom->smd_stress[i];
+    const double *sigma = compute->array_atom[i];
+    const double scale = std::fabs(p) + std::fabs(s[0]) + std::fabs(s[1]) + std::fabs(s[2]);
+    EXPECT_NEAR(sigma[3], p, 1e-12 * scale);
+    EXPECT_NEAR(sigma[0], s[0] - p, 1e-12 * scale);
+    EXPECT_NEAR(sigma[1], s[1] - p, 1e-12 * scale);
+    EXPECT_NEAR(sigma[2], s[2], 1e-12 * scale);
+    largest_shear = std::max(largest_shear, std::fabs(s[2]));
+  }
+  EXPECT_GT(largest_shear, 1e5);    // the shear did stress the disk
 }

@@ -388,6 +388,13 @@ double PairSPHGranElastic::init_one(int i, int j)
 
 /* ---------------------------------------------------------------------- */
 
+double PairSPHGranElastic::pressure(int i) const
+{
+  return eos[atom->type[i]].pressure(atom->rho[i], atom->esph[i]);
+}
+
+/* ---------------------------------------------------------------------- */
+
 double PairSPHGranElastic::min_smoothing_length() const
 {
   double hmin = 0.0;

@@ -54,6 +54,8 @@ class PairSPHGranElastic : public Pair {
   // the rates of its first pass; dt = 0 evaluates the state as it is.
   void advance_state_in_next_compute(double dt) { state_dt = dt; }
   const SPHGRAN::Material &material(int type) const { return materials[type]; }
+  // the pressure of the equation of state (Eq. 27) of owned atom i
+  double pressure(int i) const;
 
   // For the contact styles. The colour function (Eq. 37) and its gradient
   // (Eq. 39 without the sign) of owned atoms, computed once requested.
