@@ -20,7 +20,6 @@ import argparse
 import csv
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -33,6 +32,7 @@ TOP = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(TOP, "tools"))
 import brazilian  # noqa: E402
 import calibrate_dem  # noqa: E402
+from lammps_log import loops, time_step  # noqa: E402
 
 
 def stage(deck, work, jamming=None):
@@ -54,9 +54,9 @@ def run(lmp, deck, work, variables):
         cmd += ["-var", name, str(value)]
     subprocess.run(cmd, cwd=work, check=True, stdout=subprocess.DEVNULL)
     log = open(os.path.join(work, "log.lammps")).read()
-    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log)
-    core_seconds = sum(float(l[0]) * int(l[1]) for l in loop)
-    steps = sum(int(l[2]) for l in loop)
+    timings = loops(log)
+    core_seconds = sum(loop.seconds * loop.procs for loop in timings)
+    steps = sum(loop.steps for loop in timings)
     return core_seconds, steps
 
 
@@ -91,10 +91,9 @@ def packing_rows(lmp, sizes, calibration):
             subprocess.run(two + ["-in", "in.jamming", "-var", "P", str(n), "-log", "log.lammps", "-screen", "none"]
                            + scene, cwd=jam, check=True, env=env, stdout=subprocess.DEVNULL)
             log = open(os.path.join(jam, "log.lammps")).read()
-            loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log)[-1]
-            dt = float(re.findall(r"^timestep\s+([0-9.eE+-]+)", log, re.M)[-1])
+            loop, dt = loops(log)[-1], time_step(log)
             curves[f"SPH {n}"] = packing_curve(os.path.join(jam, "jamming.dat"))
-            rows.append((f"SPH {n}", float(loop[0]) * int(loop[1]) / (int(loop[2]) * dt * 1e3) / 100))
+            rows.append((f"SPH {n}", loop.seconds * loop.procs / (loop.steps * dt * 1e3) / 100))
         stage(os.path.join(TOP, "examples/jamming-dem/in.jamming-dem"), dem, jamming=jam)
         for name in ("dem-stiffness.19.include", "restitution.19.include"):
             shutil.copy(os.path.join(calibration, name), dem)
@@ -102,10 +101,9 @@ def packing_rows(lmp, sizes, calibration):
                        + scene, cwd=dem,
                        check=True, env=env, stdout=subprocess.DEVNULL)
         log = open(os.path.join(dem, "log.lammps")).read()
-        loop = re.findall(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps", log)[-1]
-        dt = float(re.findall(r"^timestep\s+([0-9.eE+-]+)", log, re.M)[-1])
+        loop, dt = loops(log)[-1], time_step(log)
         curves["DEM (calibrated on SPH 19)"] = packing_curve(os.path.join(dem, "jamming-dem.dat"))
-        rows.append(("DEM (calibrated on SPH 19)", float(loop[0]) * int(loop[1]) / (int(loop[2]) * dt * 1e3) / 100))
+        rows.append(("DEM (calibrated on SPH 19)", loop.seconds * loop.procs / (loop.steps * dt * 1e3) / 100))
     reference = curves[f"SPH {max(sizes)}"]
     result = []
     for method, cost in rows:

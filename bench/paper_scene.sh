@@ -26,7 +26,6 @@ for n in 2400 200; do
 done
 paper=(-var N 2400 -var P 61 -var cycles 10 -var speed 0.5 -var rim_points 2 -var until 2000)
 small=(-var N 200 -var P 37 -var rim_points 2 -var until 2000)
-rows=()
 for r in $(seq "$repeats"); do
   for ranks in 1 2; do
     for scene in paper small; do
@@ -34,40 +33,37 @@ for r in $(seq "$repeats"); do
       log=log.$scene.$ranks.$r
       /usr/bin/time -f "%M" -o "$log.rss" mpirun -np "$ranks" --oversubscribe "$lmp" -in in.jamming "${args[@]}" \
         -log "$log" -screen none
-      rows+=("$scene $ranks $r $(grep '^Loop time' "$log" | awk '{print $4, $9, $12}') $(cat "$log.rss") $(grep 'Per MPI rank memory' "$log" | tail -1 | awk '{print $(NF-1)}')")
       rm -f restart.*.jamming contacts.*.dump
     done
   done
 done
-printf '%s\n' "${rows[@]}" > runs.txt
-/usr/bin/python3 - "$work" "$top/bench/paper_scene.md" <<'PY'
-import statistics, sys, re, os
-work, out = sys.argv[1], sys.argv[2]
-rows = [line.split() for line in open(os.path.join(work, "jamming", "runs.txt"))]
-def steps_total(scene):
-    log = open(os.path.join(work, "jamming", f"log.{scene}.1.1")).read()
-    return int(re.search(r"^jamming: .* (\d+) steps$", log, re.M).group(1))
+/usr/bin/python3 - "$work/jamming" "$repeats" "$top/bench/paper_scene.md" "$top/tools" <<'PY'
+import os, re, statistics, sys
+work, repeats, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+sys.path.insert(0, sys.argv[4])
+from lammps_log import loops, memory_per_rank
 lines = ["# The paper's scene: cost measured", "",
-         "`bash bench/paper_scene.sh` (medians of the repeats; loop time of the first piece, "
-         "2000 steps from phi 0.80, where few disks touch yet).", "",
-         "| scene | ranks | atoms | steps | loop time (s, median) | steps/s | M atom-steps/s | max RSS per rank (MB) | LAMMPS memory per rank (MB) |",
+         f"`bash bench/paper_scene.sh {repeats}`: medians of {repeats} interleaved repeats; loop time of the first "
+         "piece (`-var until 2000`), from phi 0.80, where few disks touch yet.", "",
+         "| scene | ranks | atoms | steps | loop time (s, median) | steps/s | M atom-steps/s | max RSS per rank (MB) | LAMMPS memory per rank (MB, max) |",
          "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
 rates = {}
 for scene in ("paper", "small"):
-    for ranks in ("1", "2"):
-        mine = [r for r in rows if r[0] == scene and r[1] == ranks]
-        loop = statistics.median(float(r[3]) for r in mine)
-        steps, atoms = int(mine[0][4]), int(mine[0][5])
-        rss = max(float(r[6]) for r in mine) / 1024
-        mem = float(mine[0][7])
-        rates[scene, ranks] = steps / loop
-        lines.append(f"| {scene} | {ranks} | {atoms} | {steps} | {loop:.1f} | {steps / loop:.2f} | "
-                     f"{steps * atoms / loop / 1e6:.3f} | {rss:.0f} | {mem:.1f} |")
-total = steps_total("paper")
+    for ranks in (1, 2):
+        logs = [open(os.path.join(work, f"log.{scene}.{ranks}.{r}")).read() for r in range(1, repeats + 1)]
+        timing = [loops(text)[-1] for text in logs]
+        seconds = statistics.median(t.seconds for t in timing)
+        steps, atoms = timing[0].steps, timing[0].atoms
+        rss = max(float(open(os.path.join(work, f"log.{scene}.{ranks}.{r}.rss")).read().split()[-1])
+                  for r in range(1, repeats + 1)) / 1024
+        rates[scene, ranks] = steps / seconds
+        lines.append(f"| {scene} | {ranks} | {atoms} | {steps} | {seconds:.1f} | {steps / seconds:.2f} | "
+                     f"{steps * atoms / seconds / 1e6:.3f} | {rss:.0f} | {memory_per_rank(logs[0])[2]:.1f} |")
+total = int(re.search(r"^jamming: .* (\d+) steps$", open(os.path.join(work, "log.paper.1.1")).read(), re.M).group(1))
 lines += ["", f"Ten cycles of the paper's scene at 0.5 m/s: {total} steps."]
-for ranks in ("1", "2"):
+for ranks in (1, 2):
     hours = total / rates["paper", ranks] / 3600
-    lines.append(f"- at the first piece's rate on {ranks} rank(s): {hours:.0f} h, {hours * int(ranks):.0f} core-hours")
+    lines.append(f"- at the first piece's rate on {ranks} rank(s): {hours:.0f} h, {hours * ranks:.0f} core-hours")
 open(out, "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 PY

@@ -13,13 +13,14 @@ scaling.png next to this script.
 """
 import argparse
 import os
-import re
 import statistics
 import subprocess
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+from lammps_log import loops, memory_per_rank  # noqa: E402
 DECKS = ["sphgran", "ulsph", "tlsph", "granular"]
 
 
@@ -30,13 +31,12 @@ def run(lmp, deck, nx, steps, ranks):
         cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     out = subprocess.run(cmd, cwd=os.path.join(HERE, "throughput"), capture_output=True, text=True, env=env)
-    loop = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out.stdout)
-    memory = re.findall(r"Per MPI rank memory allocation \(min/avg/max\) = \S+ \| (\S+) \| \S+ Mbytes", out.stdout)
-    if out.returncode != 0 or not loop or not memory:
+    timings, memory = loops(out.stdout), memory_per_rank(out.stdout)
+    if out.returncode != 0 or not timings or not memory:
         sys.exit(f"{deck} nx {nx} on {ranks} ranks failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}")
-    seconds, nsteps, natoms = float(loop[1]), int(loop[3]), int(loop[4])
-    bytes_per_particle = float(memory[-1]) * ranks * 2**20 / natoms
-    return natoms * nsteps / seconds, natoms, bytes_per_particle
+    loop = timings[-1]
+    bytes_per_particle = memory[1] * ranks * 2**20 / loop.atoms
+    return loop.atoms * loop.steps / loop.seconds, loop.atoms, bytes_per_particle
 
 
 def main():

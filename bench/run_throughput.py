@@ -11,13 +11,14 @@ LMP must contain MACHDYN (bash bench/throughput.sh builds one).
 """
 import argparse
 import os
-import re
 import statistics
 import subprocess
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "tools"))
+from lammps_log import loops  # noqa: E402
 DECKS = ["sphgran", "ulsph", "tlsph"]
 
 
@@ -27,11 +28,11 @@ def run(lmp, deck, steps, ranks):
         cmd = ["mpirun", "-np", str(ranks), "--oversubscribe"] + cmd
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     out = subprocess.run(cmd, cwd=os.path.join(HERE, "throughput"), capture_output=True, text=True, env=env)
-    match = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out.stdout)
-    if out.returncode != 0 or not match:
+    timings = loops(out.stdout)
+    if out.returncode != 0 or not timings:
         sys.exit(f"{deck} on {ranks} ranks failed:\n{out.stdout[-2000:]}\n{out.stderr[-2000:]}")
-    loop, _, nsteps, natoms = float(match[1]), int(match[2]), int(match[3]), int(match[4])
-    return natoms * nsteps / loop, natoms
+    loop = timings[-1]
+    return loop.atoms * loop.steps / loop.seconds, loop.atoms
 
 
 def main():

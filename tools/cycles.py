@@ -12,7 +12,8 @@ snapshots, log.lammps). Per run and cycle:
                non-rattler backbone, and the first from which it persists
   Z, P at phi  Z without rattlers and the walls' pressure at fixed packing
                fractions, on compression and on expansion (interpolated)
-  hold         compressed hold: P walls, network / walls, Z, psi_6
+  hold         compressed hold: P walls, network / walls, Z, psi_6, the RMS
+               speed of the disk centres and their RMS spin R omega
   work, D      the walls' work on the disks over the cycle (their power,
                averaged by the deck over each output interval, times the
                interval) and D = work - change of kinetic energy, the energy
@@ -29,13 +30,13 @@ coloured by cycle, Fig. 3 and 4) and cycle_trends.png (phi_J, P hold,
 dissipation and beta against the cycle, mean and spread over the seeds).
 Trends: cycle 1 against the mean of cycles 2 to the last (per seed, then
 mean and standard error over seeds), and the slope over cycles 2 to the last
-(per seed, then mean and standard error); called a trend where it is more
-than twice its standard error.
+(per seed, then mean and standard error); called a difference or a trend
+where the mean is outside the 95% interval of Student's t with (seeds - 1)
+degrees of freedom (4.30 standard errors for 3 seeds, 12.7 for 2).
 """
 import argparse
 import csv
 import os
-import re
 import sys
 
 import matplotlib
@@ -45,16 +46,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from lammps_log import time_step  # noqa: E402
 from plot_jamming import (Run, onset, plot_against_phi, read_contacts,  # noqa: E402
                           read_dem_contacts, read_series, state_at)
 
 
-def time_step(run_dir):
+def deck_time_step(run_dir):
     """The deck's time step, from the timestep command echoed in its log."""
-    steps = re.findall(r"^timestep\s+([-+0-9.eE]+)\s*$", open(os.path.join(run_dir, "log.lammps")).read(), re.M)
-    if not steps:
+    dt = time_step(open(os.path.join(run_dir, "log.lammps")).read())
+    if dt is None:
         sys.exit(f"cycles: no timestep command in {run_dir}/log.lammps")
-    return float(steps[-1])
+    return dt
 
 
 def load(run_dir, method):
@@ -67,7 +69,7 @@ def load(run_dir, method):
     for need in ("wall_power", "kinetic"):
         if need not in series:
             sys.exit(f"cycles: {run_dir} has no {need} column (a run of an older deck)")
-    interval = np.diff(series["step"], prepend=series["step"][0]) * time_step(run_dir)
+    interval = np.diff(series["step"], prepend=series["step"][0]) * deck_time_step(run_dir)
     series["work"] = series["wall_power"] * interval
     return Run(method, series, snapshots, "-" if method == "SPH" else "--")
 
@@ -114,6 +116,8 @@ def per_cycle(run, phis):
         row["network_over_walls"] = float(np.mean(s["p_contacts"][hold])) / row["P_hold"]
         row["Z_hold"] = float(np.mean(s["z_nr"][hold]))
         row["psi6_hold"] = float(np.mean(s["psi6"][hold])) if "psi6" in s else np.nan
+        row["speed_hold"] = float(np.mean(s["disk_speed"][hold]))
+        row["spin_hold"] = float(np.mean(s["disk_spin"][hold]))
         mine = np.flatnonzero(s["cycle"] == c)
         before = mine[0] - 1 if mine[0] > 0 else 0
         row["work"] = float(np.sum(s["work"][mine]))
@@ -168,19 +172,25 @@ QUANTITIES = [("phi_J_backbone", "phi_J (first backbone)", "{:.4f}", 1),
               ("network_over_walls", "network / walls", "{:.3f}", 1),
               ("Z_hold", "Z hold", "{:.2f}", 1),
               ("psi6_hold", "psi_6 hold", "{:.3f}", 1),
+              ("speed_hold", "disk speed hold (m/s)", "{:.2f}", 1),
+              ("spin_hold", "R omega hold (m/s)", "{:.2f}", 1),
               ("dissipated", "D (J/m)", "{:.3g}", 1),
               ("dissipated_fraction", "D / W_in", "{:.3f}", 1),
               ("beta", "beta", "{:.2f}", 1)]
 
 
-def verdict(first, slope, fmt, scale):
+# two-sided 95% quantiles of Student's t by degrees of freedom
+T95 = {1: 12.71, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262}
+
+
+def verdict(first, slope, scale):
     (d, d_se, n), (k, k_se, m) = first, slope
 
-    def significant(x, se):
-        return np.isfinite(x) and np.isfinite(se) and abs(x) > 2 * se
-    f = (lambda v: fmt.format(v * scale) if np.isfinite(v) else "-")
-    return (f"cycle 1 - later {f(d)} +- {f(d_se)} ({n} seeds{', a difference' if significant(d, d_se) else ''}); "
-            f"slope over later cycles {f(k)} +- {f(k_se)} per cycle ({m} seeds{', a trend' if significant(k, k_se) else ', no trend'})")
+    def significant(x, se, seeds):
+        return np.isfinite(x) and np.isfinite(se) and abs(x) > T95.get(seeds - 1, 1.96) * se
+    f = (lambda v: f"{v * scale:.3g}" if np.isfinite(v) else "-")
+    return (f"cycle 1 - later {f(d)} +- {f(d_se)} ({n} seeds{', a difference' if significant(d, d_se, n) else ''}); "
+            f"slope over later cycles {f(k)} +- {f(k_se)} per cycle ({m} seeds{', a trend' if significant(k, k_se, m) else ', no trend'})")
 
 
 def table(method, per_seed, phis, label):
@@ -208,7 +218,7 @@ def table(method, per_seed, phis, label):
     lines.append("Trends:")
     lines.append("")
     for key, name, fmt, scale in keys:
-        lines.append(f"- {name}: " + verdict(*trend(per_seed, key), fmt, scale))
+        lines.append(f"- {name}: " + verdict(*trend(per_seed, key), scale))
     lines.append("")
     return lines
 
