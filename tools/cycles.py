@@ -26,7 +26,7 @@ snapshots, log.lammps). Per run and cycle:
 Writes OUT_DIR/cycles.csv (every run and cycle), cycles.md (mean and spread
 over the seeds per cycle, and the trend tests), and the figures
 coordination_cycles.png, pressure_cycles.png (the first seed, all cycles
-coloured by cycle, Fig. 3 and 4) and cycle_trends.png (phi_J, P hold,
+coloured by cycle, Fig. 3 and 4) and cycle_trends.png (phi_J persisting, P hold,
 dissipation and beta against the cycle, mean and spread over the seeds).
 Trends: cycle 1 against the mean of cycles 2 to the last (per seed, then
 mean and standard error over seeds), and the slope over cycles 2 to the last
@@ -225,7 +225,7 @@ def table(method, per_seed, phis, label):
 
 def plot_trends(groups, out, label):
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
-    panels = [("phi_J_backbone", "phi_J (first backbone)", 1), ("P_hold", "P hold, walls (MPa)", 1e-6),
+    panels = [("phi_J_persisting", "phi_J (backbone persisting)", 1), ("P_hold", "P hold, walls (MPa)", 1e-6),
               ("dissipated_fraction", "dissipated / work in", 1), ("beta", "force PDF tail beta", 1)]
     for ax, (key, name, scale) in zip(axes.flat, panels):
         for method, per_seed in groups:
