@@ -223,6 +223,30 @@ def table(method, per_seed, phis, label):
     return lines
 
 
+COMPACT = [("phi_J_persisting", "phi_J persisting", "{:.4f}", 1), ("Z_comp_{mid}", "Z at {mid} (comp.)", "{:.2f}", 1),
+           ("P_comp_{mid}", "P at {mid} (comp., MPa)", "{:.1f}", 1e-6), ("P_hold", "P hold (MPa)", "{:.1f}", 1e-6),
+           ("network_over_walls", "network / walls", "{:.3f}", 1), ("spin_hold", "R omega hold (m/s)", "{:.2f}", 1),
+           ("dissipated_fraction", "D / W_in", "{:.3f}", 1), ("beta", "beta", "{:.2f}", 1)]
+
+
+def compact_table(groups, phis, label):
+    """Cycles 1, 2 and the last, a few columns, both methods."""
+    mid = phis[len(phis) // 2]
+    keys = [(k.format(mid=f"{mid:g}"), n.format(mid=f"{mid:g}"), fmt, scale) for k, n, fmt, scale in COMPACT]
+    lines = [f"### {label}: cycles 1, 2 and the last (mean +- standard deviation over seeds)", "",
+             "| method | cycle | " + " | ".join(k[1] for k in keys) + " |", "|" + "---|" * (len(keys) + 2)]
+    for method, per_seed in groups:
+        cycles = sorted(set(r["cycle"] for rows in per_seed for r in rows))
+        for c in sorted(set([1, 2, cycles[-1]]) & set(cycles)):
+            cells = []
+            for key, _, fmt, scale in keys:
+                mean, sd, _ = spread([r[key] for rows in per_seed for r in rows if r["cycle"] == c])
+                cells.append("-" if not np.isfinite(mean) else
+                             fmt.format(mean * scale) + (f" +- {fmt.format(sd * scale)}" if np.isfinite(sd) else ""))
+            lines.append(f"| {method} | {c} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
 def plot_trends(groups, out, label):
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
     panels = [("phi_J_persisting", "phi_J (backbone persisting)", 1), ("P_hold", "P hold, walls (MPa)", 1e-6),
@@ -266,7 +290,7 @@ def main(argv=None):
                 csv_rows.append({"run": d, **r})
         groups.append((method, per_seed))
         first_runs.append(runs[0])
-    lines = [f"## {args.label}: cycle by cycle", ""]
+    lines = [f"## {args.label}: cycle by cycle", ""] + compact_table(groups, args.phi, args.label)
     for method, per_seed in groups:
         lines += table(method, per_seed, args.phi, args.label)
     open(os.path.join(args.out_dir, "cycles.md"), "w").write("\n".join(lines) + "\n")

@@ -5,7 +5,8 @@
 # from its restart file and writing restart files on the way (-var
 # restart_every, files written during a run), the third continued from the
 # last of those on 2 ranks. jamming.dat (first row of each step) and every
-# contact snapshot must be identical.
+# contact snapshot must be identical; tools/cycles.py reads the run and the
+# cycle dissipates energy.
 #   tools/restart_chain.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -42,4 +43,16 @@ cd ..
 for f in whole/contacts.*.dump; do
   cmp "$f" "pieces/${f#whole/}"
 done
+# the per-cycle tool on the run: the cycle dissipates (the walls' work
+# exceeds the kinetic energy left: neither the colour law nor the SPH
+# stress may gain energy)
+/usr/bin/python3 "$top/tools/cycles.py" cycles --sph whole --label chain > /dev/null
+/usr/bin/python3 - cycles/cycles.csv <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 1, rows
+work, dissipated = float(rows[0]["work"]), float(rows[0]["dissipated"])
+print(f"restart_chain: cycle 1: walls' work {work:.4g} J/m, dissipated {dissipated:.4g} J/m")
+assert 0.0 < dissipated <= work, "the cycle must dissipate"
+PY
 echo "restart_chain: $(ls whole/contacts.*.dump | wc -l) contact snapshots identical; passed"
