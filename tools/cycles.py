@@ -287,7 +287,7 @@ def main(argv=None):
         per_seed = [per_cycle(run, args.phi) for run in runs]
         for d, rows in zip(dirs, per_seed):
             for r in rows:
-                csv_rows.append({"run": d, **r})
+                csv_rows.append({"run": os.path.relpath(d, args.out_dir), **r})
         groups.append((method, per_seed))
         first_runs.append(runs[0])
     lines = [f"## {args.label}: cycle by cycle", ""] + compact_table(groups, args.phi, args.label)
