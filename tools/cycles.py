@@ -193,6 +193,16 @@ def verdict(first, slope, scale):
             f"slope over later cycles {f(k)} +- {f(k_se)} per cycle ({m} seeds{', a trend' if significant(k, k_se, m) else ', no trend'})")
 
 
+def cycle_cells(per_seed, cycle, keys):
+    """Table cells of one cycle: mean +- standard deviation over the seeds."""
+    cells = []
+    for key, _, fmt, scale in keys:
+        mean, sd, _ = spread([r[key] for rows in per_seed for r in rows if r["cycle"] == cycle])
+        cells.append("-" if not np.isfinite(mean) else
+                     fmt.format(mean * scale) + (f" +- {fmt.format(sd * scale)}" if np.isfinite(sd) else ""))
+    return cells
+
+
 def table(method, per_seed, phis, label):
     cycles = sorted(set(r["cycle"] for rows in per_seed for r in rows))
     mid = phis[len(phis) // 2]
@@ -204,12 +214,7 @@ def table(method, per_seed, phis, label):
              "| cycle | " + " | ".join(k[1] for k in keys) + " |",
              "|" + "---|" * (len(keys) + 1)]
     for c in cycles:
-        cells = []
-        for key, _, fmt, scale in keys:
-            mean, sd, n = spread([r[key] for rows in per_seed for r in rows if r["cycle"] == c])
-            cells.append("-" if not np.isfinite(mean) else
-                         fmt.format(mean * scale) + (f" +- {fmt.format(sd * scale)}" if np.isfinite(sd) else ""))
-        lines.append(f"| {c} | " + " | ".join(cells) + " |")
+        lines.append(f"| {c} | " + " | ".join(cycle_cells(per_seed, c, keys)) + " |")
     lines.append("")
     errors = [r["beta_error"] for rows in per_seed for r in rows if np.isfinite(r["beta_error"])]
     if errors:
@@ -238,12 +243,7 @@ def compact_table(groups, phis, label):
     for method, per_seed in groups:
         cycles = sorted(set(r["cycle"] for rows in per_seed for r in rows))
         for c in sorted(set([1, 2, cycles[-1]]) & set(cycles)):
-            cells = []
-            for key, _, fmt, scale in keys:
-                mean, sd, _ = spread([r[key] for rows in per_seed for r in rows if r["cycle"] == c])
-                cells.append("-" if not np.isfinite(mean) else
-                             fmt.format(mean * scale) + (f" +- {fmt.format(sd * scale)}" if np.isfinite(sd) else ""))
-            lines.append(f"| {method} | {c} | " + " | ".join(cells) + " |")
+            lines.append(f"| {method} | {c} | " + " | ".join(cycle_cells(per_seed, c, keys)) + " |")
     return lines + [""]
 
 
