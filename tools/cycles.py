@@ -99,7 +99,7 @@ def per_cycle(run, phis):
     s = run.series
     rows = []
     for c in run.cycles():
-        if c > int(s["cycle"].max()) or not ((s["cycle"] == c) & (s["stage"] == 4)).any():
+        if not ((s["cycle"] == c) & (s["stage"] == 4)).any():
             continue    # incomplete cycles are left out
         row = {"method": run.label, "cycle": c}
         (phi_b, _), (phi_p, _) = onset(s, c)

@@ -116,12 +116,27 @@ TEST(Restart, NewVelocitiesStartAfresh)
     MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
     return all == 1;
   };
+  int nprocs;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  const std::string file = "sphgran_new_velocities." + std::to_string(nprocs) + ".bin";
+  State in_session;
+  {
+    Lammps lmp;
+    lmp.cmds(three_disks());
+    lmp.cmds({"run 50", "run 0"});
+    EXPECT_FALSE(vest_is_v(lmp));
+    lmp.cmds({"velocity all set 0.5 0.0 0.0", "run 0"});
+    EXPECT_TRUE(vest_is_v(lmp));
+    // a file written after new velocities, before a run, starts afresh too:
+    // the run read from it is the run that follows the write
+    lmp.cmds({"run 20", "velocity all set -0.5 0.0 0.0", "write_restart " + file, "run 30"});
+    in_session = state_of(lmp);
+  }
   Lammps lmp;
-  lmp.cmds(three_disks());
-  lmp.cmds({"run 50", "run 0"});
-  EXPECT_FALSE(vest_is_v(lmp));
-  lmp.cmds({"velocity all set 0.5 0.0 0.0", "run 0"});
+  lmp.cmds({"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate", "run 0"});
   EXPECT_TRUE(vest_is_v(lmp));
+  lmp.cmd("run 30");
+  expect_restart_continues(in_session, state_of(lmp), file);
 }
 
 // The pair style's newton off branch (ghost pairs computed on both sides,

@@ -26,7 +26,7 @@ using namespace FixConst;
 FixSPHGranIntegrate::FixSPHGranIntegrate(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), courant(0.3), check_every(10), runaway_ratio(0.5),
     stable_dt(0.0), warned(0), pair(nullptr), last_step(nullptr), carried(0),
-    carried_signature(0.0), continuing(0), first_step(0)
+    carried_signature(0.0), continuing(0), first_step(0), stepping(0)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -99,9 +99,7 @@ void FixSPHGranIntegrate::init()
 
   // a run that does not continue a last step: the force evaluation of the
   // setup sees the velocities as they are
-  const double signature = velocity_signature();
-  continuing = carried &&
-      std::fabs(signature - carried_signature) <= 1.0e-10 * std::fabs(carried_signature);
+  continuing = still_carried();
   if (continuing) return;
   double **v = atom->v, **vest = atom->vest;
   for (int i = 0; i < atom->nlocal; i++) {
@@ -126,6 +124,15 @@ double FixSPHGranIntegrate::velocity_signature() const
   return all;
 }
 
+// vest and last_step are still those of the last step: during a run's
+// steps always; between runs unless the velocities were set since
+bool FixSPHGranIntegrate::still_carried() const
+{
+  if (stepping) return true;
+  return carried &&
+      std::fabs(velocity_signature() - carried_signature) <= 1.0e-10 * std::fabs(carried_signature);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixSPHGranIntegrate::reset_dt()
@@ -142,6 +149,7 @@ void FixSPHGranIntegrate::setup(int /*vflag*/)
   // step's (the setup's see full-step velocities and end-of-step volumes)
   if (!continuing) keep_last_step();
   first_step = 1;
+  stepping = 1;
   check_state();
   if (comm->me == 0)
     utils::logmesg(lmp,
@@ -227,6 +235,7 @@ void FixSPHGranIntegrate::keep_last_step()
 
 void FixSPHGranIntegrate::post_run()
 {
+  stepping = 0;
   carried = 1;
   carried_signature = velocity_signature();
 }
@@ -306,13 +315,14 @@ double FixSPHGranIntegrate::compute_vector(int n)
 
 
 /* ----------------------------------------------------------------------
-   restart files carry the last step's vest (an atom field) and XSPH
-   velocity, and the velocities' signature
+   restart files carry the last step's state (vest, an atom field, and
+   last_step, per-atom fix data), whether it is still valid, and the
+   velocities' signature
 ------------------------------------------------------------------------- */
 
 void FixSPHGranIntegrate::write_restart(FILE *fp)
 {
-  const double list[2] = {1.0, velocity_signature()};
+  const double list[2] = {still_carried() ? 1.0 : 0.0, velocity_signature()};
   if (comm->me == 0) {
     const int size = 2 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);

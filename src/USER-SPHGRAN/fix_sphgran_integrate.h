@@ -72,9 +72,11 @@ class FixSPHGranIntegrate : public Fix {
   double carried_signature;    // velocity_signature() at that step
   int continuing;              // this run continues that step
   int first_step;              // the next initial_integrate is the run's first
+  int stepping;                // between a run's setup and its end
 
   void check_state();
   double velocity_signature() const;
+  bool still_carried() const;
   void keep_last_step();
 };
 
