@@ -148,13 +148,12 @@ def main(argv=None):
             simulated_ms = steps * 1e-7 * 1e3          # both decks step 1e-7 s
             cwd = os.getcwd()
             os.chdir(work)
-            force, sxx, syy = brazilian.centre_stress(n)
+            force, _, ring = brazilian.centre_stresses(n)
             os.chdir(cwd)
-            diameter = 2 * brazilian.RADIUS
-            err_xx = sxx / (2 * force / (math.pi * diameter)) - 1
-            err_yy = syy / (-6 * force / (math.pi * diameter)) - 1
+            exact = brazilian.two_point_centre_stress(force, n)
+            err_xx, err_yy = ring[0] / exact[0] - 1, ring[1] / exact[1] - 1
             rows.append(dict(method=f"SPH {n}", measure="brazilian", error=max(abs(err_xx), abs(err_yy)),
-                             detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}%",
+                             detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}% (ring mean)",
                              cost=seconds / simulated_ms))
             seconds, steps = run(lmp, column, work, {"P": n, "disks": 2})
             data = np.loadtxt(os.path.join(work, f"calibrate.{n}.2.dat"), comments="#")

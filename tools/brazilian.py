@@ -1,16 +1,20 @@
 #!/usr/bin/env python3
-"""Centre stresses of examples/brazilian against the point-load solution.
+"""Centre stresses of examples/brazilian against the closed form of its load.
 
 Usage: brazilian.py OUT.png N [N ...]    (run in examples/brazilian after the decks)
 
 Reads brazilian.N.force (time-averaged wall force F per unit thickness) and
-the last snapshot of brazilian.N.dump (time-averaged rho, e, s_xx, s_yy per
-particle), forms the total stress sigma = s - p(rho, e) with the
-Mie-Grueneisen EOS of lead (Eq. 27-32), and estimates the stress at the
-disk centre by the SPH (Shepard) interpolation
-sigma(0) = sum_j V_j sigma_j W(r_j) / sum_j V_j W(r_j), h = 1.5 dp.
-Prints the errors against sigma_xx = +2F/(pi D), sigma_yy = -6F/(pi D) and
-plots them against the number of particles per disk.
+the last snapshot of brazilian.N.dump (time-averaged total stress sigma_xx,
+sigma_yy of each particle, from compute sphgran/stress/atom). Each wall
+pushes two rim particles at +-alpha = +-30/K degrees from the load axis (K
+rings, N = 1 + 3K(K+1)); the exact centre stresses of a disk of diameter D
+under two such pairs of forces F/2 are
+    sigma_xx = (2F / pi D) cos 3alpha,
+    sigma_yy = -(2F / pi D) (2 cos alpha + cos 3alpha)
+(the superposition of four Flamant fields and the disk's uniform
+correction; alpha -> 0 gives the point load's 2F/pi D and -6F/pi D).
+Prints the stress of the centre particle and the mean of its ring of six
+neighbours against it, and plots the errors against the particles per disk.
 """
 import argparse
 import math
@@ -21,46 +25,37 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
+import numpy as np  # noqa: E402
 
-RHO0, C0, S, GAMMA = 11340.0, 1190.0, 1.8, 2.0
-RADIUS = 3.026e-3
-
-
-def pressure(rho, e):
-    a0 = RHO0 * C0 * C0
-    b0 = a0 * (1 + 2 * (S - 1))
-    c0 = a0 * (2 * (S - 1) + 3 * (S - 1) ** 2)
-    eta = rho / RHO0 - 1
-    hugoniot = a0 * eta + b0 * eta**2 + c0 * eta**3 if eta > 0 else a0 * eta
-    return (1 - 0.5 * GAMMA * eta) * hugoniot + GAMMA * rho * e
-
-
-def kernel(r, h):
-    q = r / h
-    t, u = max(2 - q, 0.0), max(1 - q, 0.0)
-    return 15 / (7 * math.pi * h * h) * (t**3 - 4 * u**3) / 6
+RADIUS = 3.026e-3    # the deck's disk radius
 
 
 def last_snapshot(path):
     lines = open(path).read().split("ITEM: TIMESTEP")[-1].splitlines()
     start = next(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS")) + 1
-    return [[float(v) for v in line.split()] for line in lines[start:] if line.strip()]
+    return np.array([[float(v) for v in line.split()] for line in lines[start:] if line.strip()])
 
 
-def centre_stress(n):
+def rings(n):
+    return round((math.sqrt(9 + 12 * (n - 1)) - 3) / 6)
+
+
+def two_point_centre_stress(force, n):
+    """sigma_xx, sigma_yy at the centre for the deck's two loaded rim particles per wall."""
+    alpha = math.radians(30.0 / rings(n))
+    scale = 2 * force / (math.pi * 2 * RADIUS)
+    return scale * math.cos(3 * alpha), -scale * (2 * math.cos(alpha) + math.cos(3 * alpha))
+
+
+def centre_stresses(n):
+    """F, and (sigma_xx, sigma_yy) of the centre particle and of the mean of its ring."""
     force = float(open(f"brazilian.{n}.force").read().split()[-1])
-    rings = round((math.sqrt(9 + 12 * (n - 1)) - 3) / 6)
-    dp = RADIUS / (rings + 0.5)
-    h = 1.5 * dp
-    mass = RHO0 * math.pi * RADIUS**2 / n
-    num_xx = num_yy = den = 0.0
-    for _, x, y, rho, e, sxx, syy in last_snapshot(f"brazilian.{n}.dump"):
-        w = mass / rho * kernel(math.hypot(x, y), h)
-        p = pressure(rho, e)
-        num_xx += w * (sxx - p)
-        num_yy += w * (syy - p)
-        den += w
-    return force, num_xx / den, num_yy / den
+    rows = last_snapshot(f"brazilian.{n}.dump")
+    distance = np.hypot(rows[:, 1], rows[:, 2])
+    order = np.argsort(distance)
+    centre = rows[order[0], 3:5]
+    ring = rows[order[1:7], 3:5].mean(axis=0)
+    return force, centre, ring
 
 
 def main(argv=None):
@@ -68,32 +63,33 @@ def main(argv=None):
     parser.add_argument("figure", help="PNG to write")
     parser.add_argument("sizes", nargs="+", type=int, help="particles per disk of the runs to read")
     args = parser.parse_args(argv)
-    sizes = args.sizes
-    diameter = 2 * RADIUS
-    errors_xx, errors_yy = [], []
-    print("| particles | F (N/m) | sigma_xx (MPa) | 2F/(pi D) | error | sigma_yy (MPa) | -6F/(pi D) | error |")
+    errors = {key: [] for key in ("xx centre", "xx ring", "yy centre", "yy ring")}
+    print("| particles | F (N/m) | sigma_xx exact (MPa) | centre | ring | sigma_yy exact (MPa) | centre | ring |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
-    for n in sizes:
-        force, sxx, syy = centre_stress(n)
-        exact_xx, exact_yy = 2 * force / (math.pi * diameter), -6 * force / (math.pi * diameter)
-        errors_xx.append(sxx / exact_xx - 1)
-        errors_yy.append(syy / exact_yy - 1)
-        print(f"| {n} | {force:.0f} | {sxx / 1e6:.3f} | {exact_xx / 1e6:.3f} | {100 * errors_xx[-1]:+.1f}% "
-              f"| {syy / 1e6:.3f} | {exact_yy / 1e6:.3f} | {100 * errors_yy[-1]:+.1f}% |")
+    for n in args.sizes:
+        force, centre, ring = centre_stresses(n)
+        exact = two_point_centre_stress(force, n)
+        cells = []
+        for k, name in enumerate(("xx", "yy")):
+            cells.append(f"{exact[k] / 1e6:.3f}")
+            for where, value in (("centre", centre[k]), ("ring", ring[k])):
+                error = value / exact[k] - 1
+                errors[f"{name} {where}"].append(error)
+                cells.append(f"{value / 1e6:.3f} ({100 * error:+.1f}%)")
+        print(f"| {n} | {force:.0f} | " + " | ".join(cells) + " |")
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(sizes, [100 * abs(e) for e in errors_xx], "o-", label="sigma_xx (tension across the load line)")
-    ax.plot(sizes, [100 * abs(e) for e in errors_yy], "s-", label="sigma_yy (compression along it)")
+    for key, style in (("xx centre", "o-"), ("xx ring", "o--"), ("yy centre", "s-"), ("yy ring", "s--")):
+        ax.plot(args.sizes, [100 * max(abs(e), 1e-3) for e in errors[key]], style, label=f"sigma_{key}")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel("SPH particles per disk")
     ax.set_ylabel("|error| of the centre stress (%)")
-    ax.set_title("Brazilian test against the point-load solution")
-    ax.set_xticks(sizes)
-    ax.set_xticklabels([str(n) for n in sizes])
+    ax.set_title("Brazilian test against the two-point-load closed form")
+    ax.set_xticks(args.sizes)
+    ax.set_xticklabels([str(n) for n in args.sizes])
     ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
     ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-    ax.set_yticks([5, 10, 20, 50, 100])
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(args.figure, dpi=120)

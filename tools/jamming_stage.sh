@@ -16,15 +16,15 @@ stage_decks() {
   done
 }
 
-# calibrate_twin LMP P SPEED NORMAL RIM_POINTS [calibrate_dem.py options]: in the
-# jamming-dem run folder, the stiffnesses (columns of one and two SPH disks)
-# and the restitution (a bounce at SPEED) of the DEM twin for disks of P
-# particles whose contact pair force has fix sphgran/contact normal NORMAL
-# rim_points RIM_POINTS
+# calibrate_twin LMP P SPEED NORMAL RIM_POINTS MOMENTUM [calibrate_dem.py options]:
+# in the jamming-dem run folder, the stiffnesses (columns of one and two SPH
+# disks) and the restitution (a bounce at SPEED) of the DEM twin for disks of
+# P particles whose contact pair force has fix sphgran/contact normal NORMAL
+# rim_points RIM_POINTS, and pair_style sphgran/elastic momentum MOMENTUM
 calibrate_twin() {
-  local lmp=$1 p=$2 speed=$3 normal=$4 rim_points=$5
-  shift 5
-  local contact=(-var normal "$normal" -var rim_points "$rim_points")
+  local lmp=$1 p=$2 speed=$3 normal=$4 rim_points=$5 momentum=$6
+  shift 6
+  local contact=(-var normal "$normal" -var rim_points "$rim_points" -var momentum "$momentum")
   for d in 1 2; do
     "$lmp" -in in.calibrate -var P "$p" "${contact[@]}" -var disks $d -log "log.calibrate.$d" -screen none
   done

@@ -13,7 +13,9 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SPHGRAN_BUILD:-$top/build}
 out=${SPHGRAN_OUT:-$top/out}
 ranks=${SPHGRAN_RANKS:-2}
-jamming_args=${SPHGRAN_JAMMING_ARGS:-}
+# the first cycle's snapshots for the animation (a -var frames of the
+# user's comes first and wins)
+jamming_args="${SPHGRAN_JAMMING_ARGS:-} -var frames 40"
 bash "$top/tools/setup.sh" lmp
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 lmp=(mpirun -np "$ranks" --oversubscribe "$build/lmp")
@@ -49,7 +51,7 @@ stamp=$(fingerprint in.prepare in.jamming scene.include protocol.include)
 if unchanged "$stamp"; then
   echo "main job: jamming run unchanged since $(date -r stamp), plotting only"
 else
-  rm -f stamp contacts.*.dump jamming.dat
+  rm -rf stamp contacts.*.dump jamming.dat frames
   "$build/lmp" -in in.prepare -var N "$n" -var sizes "$sizes" -log log.prepare | grep "^prepare:"
   echo "main job: running the cyclic compression on $ranks ranks (progress and time left in $out/jamming/log.lammps)"
   # shellcheck disable=SC2086
@@ -64,7 +66,7 @@ if unchanged "$stamp"; then
   echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
 else
   rm -f stamp dem-contacts.*.dump dem-disks.*.dump jamming-dem.dat
-  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal colour)" "$(value_of rim_points 0)" --figure "$out/dem-calibration.png"
+  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal colour)" "$(value_of rim_points 2)" "$(value_of momentum corrected)" --figure "$out/dem-calibration.png"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time|^onset"
@@ -72,4 +74,5 @@ else
 fi
 cd "$out"
 /usr/bin/python3 "$top/tools/plot_jamming.py" jamming "$out" --dem jamming-dem | tee "$out/jamming-summary.txt"
+/usr/bin/python3 "$top/tools/animate_cycle.py" jamming "$out/jamming-cycle.gif"
 echo "main job done: figures in $out"

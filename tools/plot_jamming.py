@@ -38,7 +38,7 @@ COLUMNS = {"TimeStep": "step", "f_cyc[3]": "cycle", "f_cyc[4]": "stage", "c_phi[
            "v_pwalls": "p_walls", "c_p[8]": "p_contacts", "v_pcontacts": "p_contacts",
            "c_p[12]": "p_total", "v_ptotal": "p_total", "f_contact[3]": "penetration", "v_overlap": "overlap", "c_order[1]": "psi6", "c_order[2]": "psi6_local",
            "v_disk_speed": "disk_speed", "v_disk_spin": "disk_spin", "f_power": "wall_power",
-           "c_kinetic": "kinetic", "v_kinetic_energy": "kinetic"}
+           "c_kinetic": "kinetic", "v_kinetic_energy": "kinetic", "v_xhi": "wall"}
 STAGES = {1: "compress", 2: "hold", 3: "expand", 4: "hold"}
 
 

@@ -5,8 +5,11 @@
 # follows a different path on another rank count) and, on the same rank
 # count, the same output file; 1 and 2 ranks give the same curves within
 # plotting accuracy (1% of each observable's range), for SPH and the DEM twin.
-# The default colour contact law (with it 7-particle disks jam; SPH on 1
-# and 2 ranks gives identical series), and the same with rim points.
+# The default colour contact law with rim points (with it 7-particle disks
+# jam), and the same without rim points and with the paper's momentum
+# equation. 1 and 2 ranks sum the pairs of a disk split between ranks in
+# another order: the printed series agree to round-off, amplified by the
+# packing's dynamics (5e-7 of a range at most with the defaults).
 #   tools/reproduce_jamming.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -33,15 +36,15 @@ done
 "${compare[@]}" --exact sph.1.a.dat sph.1.b.dat
 "${two[@]}" -in in.jamming "${scene[@]}" -log none -screen none && mv jamming.dat sph.2.dat
 "${compare[@]}" sph.1.a.dat sph.2.dat --tolerance 0.01
-# with rim points on disks and walls (their forces on ghosts go back by
-# reverse comm): 1 and 2 ranks give the same series to the bit
-"$lmp" -in in.jamming "${scene[@]}" -var rim_points 2 -log none -screen none && mv jamming.dat rim.1.dat
-"${two[@]}" -in in.jamming "${scene[@]}" -var rim_points 2 -log none -screen none && mv jamming.dat rim.2.dat
-"${compare[@]}" --exact rim.1.dat rim.2.dat
+# without rim points, and with Eq. 16
+other=(-var rim_points 0 -var momentum paper)
+"$lmp" -in in.jamming "${scene[@]}" "${other[@]}" -log none -screen none && mv jamming.dat plain.1.dat
+"${two[@]}" -in in.jamming "${scene[@]}" "${other[@]}" -log none -screen none && mv jamming.dat plain.2.dat
+"${compare[@]}" plain.1.dat plain.2.dat --tolerance 0.01
 
 cd "$work/jamming-dem"
 stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-calibrate_twin "$lmp" 7 5 colour 0 > /dev/null
+calibrate_twin "$lmp" 7 5 colour 0 corrected > /dev/null
 for run in a b; do
   "$lmp" -in in.jamming-dem "${scene[@]}" -log none -screen none && mv jamming-dem.dat "dem.1.$run.dat"
 done

@@ -14,14 +14,16 @@ source "$top/tools/jamming_stage.sh"
 cd "$work/jamming"
 stage_decks jamming in.prepare in.jamming scene.include protocol.include
 "$lmp" -in in.prepare -var N 100 -log none -screen none
-fast=(-var N 100 -var P 7 -var cycles 1 -var speed 20 -var hold_transits 1)
-"$lmp" -in in.jamming "${fast[@]}" -log log.lammps -screen none
+fast=(-var N 100 -var P 7 -var cycles 1 -var speed 20 -var hold_transits 1 -var rim_points 0)
+"$lmp" -in in.jamming "${fast[@]}" -var frames 6 -log log.lammps -screen none
 rows=$(grep -cv '^#' jamming.dat)
+frames=$(find frames -name 'particles.*.dump' | wc -l)
+[ "$frames" -eq 6 ] || { echo "smoke_jamming: $frames particle snapshots, expected 6" >&2; exit 1; }
 [ "$rows" -gt 10 ] || { echo "smoke_jamming: only $rows rows in jamming.dat" >&2; exit 1; }
 
 cd "$work/jamming-dem"
 stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-calibrate_twin "$lmp" 7 5 colour 0
+calibrate_twin "$lmp" 7 5 colour 0 corrected
 "$lmp" -in in.jamming-dem "${fast[@]}" -log log.lammps -screen none
 dem_rows=$(grep -cv '^#' jamming-dem.dat)
 [ "$dem_rows" -gt 10 ] || { echo "smoke_jamming: only $dem_rows rows in jamming-dem.dat" >&2; exit 1; }
@@ -29,4 +31,6 @@ dem_rows=$(grep -cv '^#' jamming-dem.dat)
 cd "$work"
 /usr/bin/python3 "$top/tools/plot_jamming.py" jamming figures --dem jamming-dem
 for f in force_chains coordination pressure force_pdf; do test -s "figures/$f.png"; done
-echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures"
+/usr/bin/python3 "$top/tools/animate_cycle.py" jamming figures/cycle.gif
+test -s figures/cycle.gif
+echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures, an animation of $frames frames"

@@ -22,6 +22,7 @@ jobs=${JOBS:-2}
 cycles=${CYCLES:-10}
 sph_args=${SPH_ARGS:--var rim_points 2}
 rim_points=$(echo "$sph_args" | sed -n 's/.*-var rim_points \([^ ]*\).*/\1/p')
+momentum=$(echo "$sph_args" | sed -n 's/.*-var momentum \([^ ]*\).*/\1/p')
 scene="-var N $n -var P $p -var cycles $cycles ${SCENE_ARGS:-}"
 speed=$(echo "$scene" | sed -n 's/.*-var speed \([^ ]*\).*/\1/p')
 # a run is repeated when the binary, a deck or the settings changed
@@ -41,7 +42,7 @@ mkdir -p "$out/calibration/jamming-dem"
   runs=$out/calibration
   if [ ! -f stamp ] || [ "$(cat stamp)" != "$stamp" ]; then
     stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-    calibrate_twin "$lmp" "$p" "${speed:-0.75}" colour "${rim_points:-0}"
+    calibrate_twin "$lmp" "$p" "${speed:-0.75}" colour "${rim_points:-2}" "${momentum:-corrected}"
     echo "$stamp" > stamp
   fi
 )

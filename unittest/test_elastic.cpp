@@ -112,6 +112,107 @@ TEST(ElasticDisk, VibratingDiskConservesEnergy)
   ::testing::Test::RecordProperty("energy_relative_deviation", as_text(worst));
 }
 
+namespace {
+
+// the largest relative deviation of kinetic plus internal energy of the
+// vibrating disk of VibratingDiskConservesEnergy over `periods` breathing
+// periods (about 64 steps of 1e-7 s each), sampled every 8 steps
+double vibrating_disk_energy_deviation(const std::string &pair_options, int periods)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(61, pair_options));
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
+            "variable vx atom 1.5*x/" + std::to_string(RADIUS),
+            "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
+            "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
+            "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
+            "thermo_style custom step v_etot", "run 0"});
+  const double e0 = lmp.equal("v_etot");
+  double worst = 0.0;
+  for (int k = 0; k < 8 * periods; k++) {
+    lmp.cmd("run 8 pre no post no");
+    worst = std::max(worst, std::fabs(lmp.equal("v_etot") - e0) / e0);
+  }
+  return worst;
+}
+
+// relative change of the total angular momentum of a free disk of
+// `particles` spinning at 2 m/s rim speed while it vibrates in the
+// breathing and elliptic modes above (so that its stress is anisotropic and
+// rotates with it), over `steps` steps of 1e-7 s
+double spinning_disk_angular_momentum_change(int particles, const std::string &pair_options,
+                                             int steps)
+{
+  Lammps lmp;
+  lmp.cmds(disk_scene(particles, pair_options));
+  const double omega = 2.0 / RADIUS;
+  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
+            "variable vx atom 1.5*x/" + std::to_string(RADIUS) + "-" + std::to_string(omega) + "*y",
+            "variable vy atom 0.5*y/" + std::to_string(RADIUS) + "+" + std::to_string(omega) + "*x",
+            "velocity all set v_vx v_vy NULL", "run 0"});
+  const Momenta before = momenta(lmp);
+  lmp.cmd("run " + std::to_string(steps));
+  const Momenta after = momenta(lmp);
+  return (after.lz - before.lz) / before.lz;
+}
+
+}    // namespace
+
+// momentum corrected (Bonet & Lok 1999): the stress terms
+// sigma_i B_i^-1 + sigma_j B_j^-1 exert no couple because B is the very
+// matrix that makes the corrected gradient exact for linear fields, and the
+// viscosity and the projected artificial stress are central; the leapfrog
+// kicks and drifts keep that balance. Over 10,000 steps a strained,
+// spinning disk keeps its angular momentum to round-off without XSPH
+// (< 1e-8 asserted) while the paper's Eq. 16 changes it by 1e-4 (asserted
+// above 1e-6, so that the scene does test the couple). XSPH moves the
+// positions with the smoothed velocity of the step before, which is not
+// couple-free against the current velocities: with it (the default) the
+// corrected form's change is recorded (2e-6 at 61 particles).
+TEST(ElasticDisk, CorrectedMomentumConservesAngularMomentum)
+{
+  for (int particles : {61, 127}) {
+    const double corrected =
+        spinning_disk_angular_momentum_change(particles, "momentum corrected xsph off", 10000);
+    const double paper =
+        spinning_disk_angular_momentum_change(particles, "momentum paper xsph off", 10000);
+    const double with_xsph =
+        spinning_disk_angular_momentum_change(particles, "momentum corrected", 10000);
+    EXPECT_LT(std::fabs(corrected), 1e-8) << particles;
+    EXPECT_GT(std::fabs(paper), 1e-6) << particles;
+    const std::string tag = std::to_string(particles);
+    ::testing::Test::RecordProperty("angular_momentum_change_corrected_" + tag, as_text(corrected));
+    ::testing::Test::RecordProperty("angular_momentum_change_paper_" + tag, as_text(paper));
+    ::testing::Test::RecordProperty("angular_momentum_change_corrected_xsph_" + tag,
+                                    as_text(with_xsph));
+  }
+}
+
+// The corrected form books the stress power sigma : L / rho with the state
+// update (the midpoint of the step's rho and s, the same L), so its energy
+// error stays bounded instead of drifting; with the artificial stress's
+// work booked as well (artificial_stress_work yes) the vibrating disk keeps
+// its energy within 0.5% over 30 breathing periods without viscosity and
+// artificial stress and within 1% with the artificial stress on (the
+// paper's form: +4.2% over 31 periods, examples/elastic-disk). The paper's
+// form with the artificial stress's work not booked (Eq. 15 as written)
+// is recorded beside it.
+TEST(ElasticDisk, CorrectedMomentumConservesEnergyOverThirtyPeriods)
+{
+  const double plain = vibrating_disk_energy_deviation(
+      "viscosity off artificial_stress off momentum corrected artificial_stress_work yes", 30);
+  const double with_as = vibrating_disk_energy_deviation(
+      "viscosity off momentum corrected artificial_stress_work yes", 30);
+  EXPECT_LT(plain, 0.005);
+  EXPECT_LT(with_as, 0.01);
+  const double paper = vibrating_disk_energy_deviation(
+      "viscosity off momentum paper artificial_stress_work no", 30);
+  ::testing::Test::RecordProperty("energy_deviation_30_periods", as_text(plain));
+  ::testing::Test::RecordProperty("energy_deviation_30_periods_artificial_stress", as_text(with_as));
+  ::testing::Test::RecordProperty("energy_deviation_30_periods_paper_artificial_stress",
+                                  as_text(paper));
+}
+
 // A standing compressive wave in a body periodic in x and y (uniaxial strain)
 // oscillates at c_P k; its period gives the signal speed within 3%.
 TEST(ElasticBody, PWaveSpeedInAPeriodicStrip)

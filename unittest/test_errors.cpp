@@ -38,6 +38,11 @@ TEST(BadInput, PairStyleKeywords)
   expect_error(setup, "pair_style sphgran/elastic xsph 2", "xsph epsilon must be in \\(0, 1\\]");
   expect_error(setup, "pair_style sphgran/elastic gradient sideways", "gradient must be 'corrected' or 'plain'");
   expect_error(setup, "pair_style sphgran/elastic viscosity one 1", "Expected floating point");
+  expect_error(setup, "pair_style sphgran/elastic momentum exact", "momentum must be 'corrected' or 'paper'");
+  expect_error(setup, "pair_style sphgran/elastic momentum corrected gradient plain",
+               "momentum corrected needs gradient corrected");
+  expect_error(setup, "pair_style sphgran/elastic artificial_stress_work", "needs yes or no");
+  expect_error(setup, "pair_style sphgran/elastic artificial_stress_work maybe", "Expected boolean");
 }
 
 TEST(BadInput, PairCoeff)

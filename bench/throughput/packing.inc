@@ -15,7 +15,8 @@ region          box block 0 ${nx} 0 ${ny} -0.5 0.5
 create_box      1 box
 molecule        disk ../../examples/disks/disk61.mol
 create_atoms    0 box mol disk 4711
-pair_style      sphgran/elastic
+variable        pair_options index ""            # pair_style sphgran/elastic keywords
+pair_style      sphgran/elastic ${pair_options}
 pair_coeff      1 1 ../../potentials/lead.sphgran h $(1.5*v_dp) dp ${dp}
 neighbor        $(0.3*v_dp) bin
 timestep        1e-7

@@ -43,6 +43,9 @@ enum {
   COLOUR,
   COLOUR_X,
   COLOUR_Y,
+  ART_CORR_XX,    // the artificial stress's correction matrix (momentum corrected)
+  ART_CORR_XY,
+  ART_CORR_YY,
   NGRADIENT
 };
 static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == CORR_XX + 1 &&
@@ -63,11 +66,26 @@ inline void add2(double *p, double2 v)
   const double2 sum = load2(p) + v;
   memcpy(p, &sum, sizeof(sum));
 }
-// 8 doubles: one cache line per particle in pass 2, which reads the columns
-// (xx, xy) and (xy, yy) of each tensor as pairs
-enum { SR_XX = 0, SR_XY, SR_YY, ART_XX, ART_XY, ART_YY, SOUND, DENSITY, NSTRESS };
-static_assert(NSTRESS == 8 && SOUND == 6 && DENSITY == 7, "update the accessors in the header");
+// 10 doubles per particle in pass 2, which reads the columns of each tensor
+// as pairs: the stress term P (sigma / rho^2 of Eq. 16, or sigma B^-1 of the
+// corrected form) and the artificial stress term (R of Eq. 16, or R Bf^-1)
+// column by column
+enum { P_XX = 0, P_YX, P_XY, P_YY, ART_XX, ART_YX, ART_XY, ART_YY, SOUND, DENSITY, NSTRESS };
+static_assert(NSTRESS == 10 && SOUND == 8 && DENSITY == 9, "update the accessors in the header");
+
+// f_ij^n of Eq. 16-17, f_ij = W_ij / W(dp)
+inline double artificial_stress_factor(double w, double inv_w_spacing, double exponent,
+                                       bool exponent_is_4)
+{
+  const double f = w * inv_w_spacing;
+  if (exponent_is_4) {
+    const double f2 = f * f;
+    return f2 * f2;
+  }
+  return pow(f, exponent);
+}
 enum { STAGE_GRADIENTS, STAGE_STRESS };
+constexpr int NFLAGS = 6;    // switches in restart files
 
 const char *const material_keys[] = {"rho0", "c", "S", "Gamma", "G", "E"};
 constexpr int NMATERIAL = 6;
@@ -101,6 +119,8 @@ PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
   xsph_flag = 1;
   xsph_epsilon = 0.5;
   corrected_gradient_flag = 1;
+  corrected_momentum_flag = 1;
+  artificial_stress_work_flag = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -149,6 +169,7 @@ void PairSPHGranElastic::allocate()
 void PairSPHGranElastic::settings(int narg, char **arg)
 {
   int iarg = 0;
+  bool momentum_given = false;
   // a keyword followed by 'off' or by its numbers; returns the words used
   auto switchable = [&](const std::string &key, int &flag, std::initializer_list<double *> values) {
     const int nvalues = (int) values.size();
@@ -191,13 +212,32 @@ void PairSPHGranElastic::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sphgran/elastic: gradient must be 'corrected' or 'plain'");
       corrected_gradient_flag = strcmp(arg[iarg + 1], "corrected") == 0;
       iarg += 2;
+    } else if (key == "momentum") {
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "paper")))
+        error->all(FLERR, "Pair style sphgran/elastic: momentum must be 'corrected' or 'paper'");
+      corrected_momentum_flag = strcmp(arg[iarg + 1], "corrected") == 0;
+      momentum_given = true;
+      iarg += 2;
+    } else if (key == "artificial_stress_work") {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Pair style sphgran/elastic: artificial_stress_work needs yes or no");
+      artificial_stress_work_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
     } else {
       error->all(FLERR,
                  "Unknown pair style sphgran/elastic keyword: {} (expected viscosity, "
-                 "artificial_stress, xsph or gradient)",
+                 "artificial_stress, xsph, gradient, momentum or artificial_stress_work)",
                  key);
     }
   }
+  // the corrected form's angular momentum is exact through B, which only
+  // the corrected gradient computes: the plain gradient goes with the
+  // paper's form unless the corrected one is asked for
+  if (!corrected_gradient_flag && !momentum_given) corrected_momentum_flag = 0;
+  if (corrected_momentum_flag && !corrected_gradient_flag)
+    error->all(FLERR,
+               "Pair style sphgran/elastic: momentum corrected needs gradient corrected "
+               "(use 'momentum paper' with 'gradient plain')");
 }
 
 /* ----------------------------------------------------------------------
@@ -576,6 +616,51 @@ void PairSPHGranElastic::compute_gradients()
   }
   first_pair[inum] = npairs;
   if (colour_flag) compute_colour();
+  if (corrected_momentum_flag && artificial_stress_flag) compute_artificial_stress_correction();
+}
+
+/* ----------------------------------------------------------------------
+   momentum corrected: Bf_i = sum_j m_j f_ij^n (x_j - x_i) (x) grad_i W_ij,
+   the correction that makes the artificial stress couple-free (see
+   compute_pair_forces), from the pairs of pass 1
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute_artificial_stress_correction()
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  const bool exponent_is_4 = artificial_stress_exponent == 4.0;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const Particle &pi = particles[i];
+    double xx = 0.0, xy = 0.0, yy = 0.0;
+    for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
+      const int j = pair_j[p];
+      const Particle &pj = particles[j];
+      const double fn =
+          artificial_stress_factor(pair_w[p], inv_w_spacing[pi.type * ntypes_plus_one + pj.type],
+                                   artificial_stress_exponent, exponent_is_4);
+      // (x_j - x_i) (x) grad_i W = -(dW/dr / r) d (x) d, the same seen from j
+      const double dx = pi.x - pj.x, dy = pi.y - pj.y;
+      const double c = -fn * pair_dw_over_r[p];
+      xx += pj.mass * c * dx * dx;
+      xy += pj.mass * c * dx * dy;
+      yy += pj.mass * c * dy * dy;
+      if (newton_pair || j < nlocal) {
+        double *sj = gradient_sums + NGRADIENT * j;
+        sj[ART_CORR_XX] += pi.mass * c * dx * dx;
+        sj[ART_CORR_XY] += pi.mass * c * dx * dy;
+        sj[ART_CORR_YY] += pi.mass * c * dy * dy;
+      }
+    }
+    double *si = gradient_sums + NGRADIENT * i;
+    si[ART_CORR_XX] += xx;
+    si[ART_CORR_XY] += xy;
+    si[ART_CORR_YY] += yy;
+  }
 }
 
 void PairSPHGranElastic::PairStage::resize(int n)
@@ -634,7 +719,7 @@ void PairSPHGranElastic::update_particles()
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
   double *rho = atom->rho;
-  const double *esph = atom->esph;
+  double *esph = atom->esph;
   double *drho = atom->drho;
   double **stress = atom->smd_stress;
   double **stress_rate = atom->smd_data_9;
@@ -647,13 +732,16 @@ void PairSPHGranElastic::update_particles()
 
     Tensor2 velocity_gradient;
     velocity_gradient << si[GRAD_XX], si[GRAD_XY], si[GRAD_YX], si[GRAD_YY];
+    // L = (sum V_j (v_j - v_i) (x) grad W) B^-1 is exact for linear velocity
+    // fields, so rigid rotation gives no strain rate even at the surface;
+    // a B too ill-conditioned to invert (a particle nearly alone) keeps
+    // the plain sums
+    Tensor2 inverse_correction = Tensor2::Identity();
     if (corrected_gradient_flag) {
-      // L = (sum V_j (v_j - v_i) (x) grad W) B^-1 is exact for linear velocity
-      // fields, so rigid rotation gives no strain rate even at the surface.
       Tensor2 correction;
       correction << si[CORR_XX], si[CORR_XY], si[CORR_XY], si[CORR_YY];
-      const double det = correction.determinant();
-      if (det > 1.0e-6) velocity_gradient = velocity_gradient * correction.inverse();
+      if (correction.determinant() > 1.0e-6) inverse_correction = correction.inverse();
+      velocity_gradient = velocity_gradient * inverse_correction;
     }
 
     double *s = stress[i];
@@ -664,7 +752,8 @@ void PairSPHGranElastic::update_particles()
     stress_rate[i][AtomVecSPHGran::XX] = rate(0, 0);
     stress_rate[i][AtomVecSPHGran::YY] = rate(1, 1);
     stress_rate[i][AtomVecSPHGran::XY] = rate(0, 1);
-    drho[i] = si[DRHO];
+    // continuity: Eq. 7's sum, or -rho tr L with the corrected form's operator
+    drho[i] = corrected_momentum_flag ? -rho[i] * velocity_gradient.trace() : si[DRHO];
     if (colour_flag) {
       // the colour function includes the particle itself (Eq. 37)
       const int self = type[i] * (atom->ntypes + 1) + type[i];
@@ -672,8 +761,24 @@ void PairSPHGranElastic::update_particles()
       colour[i].gradient_x = si[COLOUR_X];
       colour[i].gradient_y = si[COLOUR_Y];
     }
+    if (state_dt > 0.0 && corrected_momentum_flag) {
+      // energy of the corrected form, de/dt = sigma : L / rho, advanced with
+      // rho and s by the same L and the midpoint of their update: the
+      // internal energy then books the work the step's stress update stores
+      // (a rate from the velocity estimate, like Eq. 15's, drifts: the
+      // vibrating disk gained 15% over 31 periods)
+      const MieGrueneisen &state = eos[type[i]];
+      const double rho_new = rho[i] + state_dt * drho[i];
+      // the end-of-step pressure at the start-of-step energy (explicit; the
+      // Grueneisen term is a small part of p)
+      const double mean_pressure =
+          0.5 * (state.pressure(rho[i], esph[i]) + state.pressure(rho_new, esph[i]));
+      const Tensor2 mean_deviatoric = deviatoric + (0.5 * state_dt) * rate;
+      esph[i] += state_dt *
+          stress_power(mean_pressure, mean_deviatoric, velocity_gradient) / (0.5 * (rho[i] + rho_new));
+    }
     if (state_dt > 0.0) {
-      rho[i] += state_dt * si[DRHO];
+      rho[i] += state_dt * drho[i];
       s[AtomVecSPHGran::XX] += state_dt * rate(0, 0);
       s[AtomVecSPHGran::YY] += state_dt * rate(1, 1);
       s[AtomVecSPHGran::XY] += state_dt * rate(0, 1);
@@ -688,18 +793,33 @@ void PairSPHGranElastic::update_particles()
     state.state(rho[i], esph[i], pressure, sound2);
     const Tensor2 sigma =
         total_stress(pressure, deviatoric(0, 0), deviatoric(1, 1), deviatoric(0, 1));
-    const double inv_rho2 = 1.0 / (rho[i] * rho[i]);
-    ti[SR_XX] = sigma(0, 0) * inv_rho2;
-    ti[SR_YY] = sigma(1, 1) * inv_rho2;
-    ti[SR_XY] = sigma(0, 1) * inv_rho2;
+    // the stress term of the momentum equation, column by column
+    const Tensor2 stress_term = corrected_momentum_flag
+        ? Tensor2(sigma * inverse_correction)
+        : Tensor2(sigma * (1.0 / (rho[i] * rho[i])));
+    ti[P_XX] = stress_term(0, 0);
+    ti[P_YX] = stress_term(1, 0);
+    ti[P_XY] = stress_term(0, 1);
+    ti[P_YY] = stress_term(1, 1);
+    Tensor2 art = Tensor2::Zero();
     if (artificial_stress_flag) {
-      const Tensor2 r = artificial_stress(sigma, rho[i], artificial_stress_epsilon);
-      ti[ART_XX] = r(0, 0);
-      ti[ART_YY] = r(1, 1);
-      ti[ART_XY] = r(0, 1);
-    } else {
-      ti[ART_XX] = ti[ART_YY] = ti[ART_XY] = 0.0;
+      art = artificial_stress(sigma, rho[i], artificial_stress_epsilon);
+      if (corrected_momentum_flag) {
+        // R Bf^-1 with Bf scaled to trace 2 (the identity on a full, regular
+        // neighbourhood, where this is Eq. 16's R)
+        Tensor2 correction;
+        correction << si[ART_CORR_XX], si[ART_CORR_XY], si[ART_CORR_XY], si[ART_CORR_YY];
+        const double trace = correction.trace();
+        if (trace > 0.0) {
+          correction *= 2.0 / trace;
+          if (correction.determinant() > 1.0e-6) art = art * correction.inverse();
+        }
+      }
     }
+    ti[ART_XX] = art(0, 0);
+    ti[ART_YX] = art(1, 0);
+    ti[ART_XY] = art(0, 1);
+    ti[ART_YY] = art(1, 1);
     ti[SOUND] = sqrt(sound2);
     ti[DENSITY] = rho[i];
     fastest_squared = std::max(fastest_squared, signal_speed_squared(sound2, mat.G, rho[i]));
@@ -709,27 +829,54 @@ void PairSPHGranElastic::update_particles()
 
 /* ----------------------------------------------------------------------
    pass 2 over pairs of the same disk: momentum with artificial viscosity
-   and artificial stress (Eq. 16), energy (Eq. 15)
+   and artificial stress, energy
 ------------------------------------------------------------------------- */
 
 void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
 {
-  double **f = atom->f;
+  // pass 2 reads the velocity estimate from the packed records
   double **vest = atom->vest;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    particles[i].vx = vest[i][0];
+    particles[i].vy = vest[i][1];
+  }
+  if (corrected_momentum_flag)
+    compute_pair_forces<true>();
+  else
+    compute_pair_forces<false>();
+}
+
+/* ----------------------------------------------------------------------
+   CORRECTED false, the paper's Eq. 15-16:
+     f_ij = m_i m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I
+                     + (R_i + R_j) f_ij^n) grad_i W_ij,
+     m_i de_i = -1/2 (v_i - v_j) . (f_ij without R) per pair and side.
+   CORRECTED true, Bonet & Lok (1999), with P_i = sigma_i B_i^-1 and
+   Q_i = R_i Bf_i^-1 (Bf scaled to trace 2):
+     f_ij = V_i V_j (P_i + P_j) grad_i W_ij - m_i m_j Pi_ij grad_i W_ij
+            + m_i m_j f_ij^n (Q_i + Q_j) grad_i W_ij,
+     m_i de_i = half the work of the viscosity and (when booked) of the
+     artificial stress per pair and side; the stress's own sigma : L / rho
+     is booked with the state update (update_particles).
+   sum_j V_j (x_j - x_i) (x) B_i^-1 grad_i W_ij = I and
+   sum_j m_j f_ij^n (x_j - x_i) (x) Bf_i^-1 grad_i W_ij = (tr Bf_i / 2) I,
+   so with sigma and R symmetric neither term exerts a couple; the
+   viscosity is central.
+------------------------------------------------------------------------- */
+
+template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
+{
+  double **f = atom->f;
   double *desph = atom->desph;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double n_exponent = artificial_stress_exponent;
   const bool integer_exponent_4 = (n_exponent == 4.0);
+  const bool book_artificial_work = artificial_stress_work_flag;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
-  // pass 2 reads the velocity estimate and mass from the packed records
-  const int nall = nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) {
-    particles[i].vx = vest[i][0];
-    particles[i].vy = vest[i][1];
-  }
 
   // pass 1 staged the largest neighbour count
   double *stage_v_dot_x = stage.v_dot_x.data(), *stage_rsq = stage.r_squared.data();
@@ -741,9 +888,10 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
     const double *ti = stress_terms + NSTRESS * i;
     const Particle &pi = particles[i];
     const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy, mi = pi.mass;
+    const double vol_i = pi.volume;
     const double2 position_i = {xi, yi}, velocity_i = {vxi, vyi};
-    // columns (xx, xy) and (xy, yy) of sigma_i / rho_i^2 and of R_i
-    const double2 stress_x_i = load2(ti + SR_XX), stress_y_i = load2(ti + SR_XY);
+    // columns of P_i and of R_i
+    const double2 stress_x_i = load2(ti + P_XX), stress_y_i = load2(ti + P_XY);
     const double2 art_x_i = load2(ti + ART_XX), art_y_i = load2(ti + ART_XY);
     double2 force_i = {0.0, 0.0};
     double dei = 0.0;
@@ -777,44 +925,59 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
       const double2 g = dw_i[p] * d;    // grad_i W_ij
       const double *tj = stress_terms + NSTRESS * j;
       const double mj = pj.mass;
+      const double viscosity = viscosity_flag ? stage_viscosity[p] : 0.0;
+      const double fn = artificial_stress_flag
+          ? artificial_stress_factor(w_i[p], inv_w_spacing[pair_index], n_exponent, integer_exponent_4)
+          : 0.0;
 
-      // columns of A = sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I   (Eq. 11)
-      double2 column_x = stress_x_i + load2(tj + SR_XX);
-      double2 column_y = stress_y_i + load2(tj + SR_XY);
-      if (viscosity_flag) {
-        const double2 viscosity_x = {stage_viscosity[p], 0.0},
-                      viscosity_y = {0.0, stage_viscosity[p]};
-        column_x -= viscosity_x;
-        column_y -= viscosity_y;
-      }
-
-      // energy, Eq. 15: -1/2 m_j (A : (v_ij (x) grad_i W))
-      const double2 a_g = column_x * g[0] + column_y * g[1];
-      const double work = dv[0] * a_g[0] + dv[1] * a_g[1];
-
-      // artificial stress (R_i + R_j) f_ij^n, Eq. 16-17
-      if (artificial_stress_flag) {
-        const double fij = w_i[p] * inv_w_spacing[pair_index];
-        double fn;
-        if (integer_exponent_4) {
-          const double f2 = fij * fij;
-          fn = f2 * f2;
-        } else {
-          fn = pow(fij, n_exponent);
+      if (CORRECTED) {
+        const double2 p_g = (stress_x_i + load2(tj + P_XX)) * g[0] + (stress_y_i + load2(tj + P_XY)) * g[1];
+        const double2 art_g = (art_x_i + load2(tj + ART_XX)) * g[0] + (art_y_i + load2(tj + ART_XY)) * g[1];
+        const double masses = mi * mj;
+        const double2 viscous = (-masses * viscosity) * g;
+        const double2 artificial = (masses * fn) * art_g;
+        const double2 force = (vol_i * pj.volume) * p_g + viscous + artificial;
+        const double2 booked = book_artificial_work ? viscous + artificial : viscous;
+        const double booked_work = dv[0] * booked[0] + dv[1] * booked[1];
+        force_i += force;
+        dei -= 0.5 * booked_work / mi;
+        if (newton_pair || j < nlocal) {
+          add2(f[j], -force);
+          desph[j] -= 0.5 * booked_work / mj;
         }
-        column_x += (art_x_i + load2(tj + ART_XX)) * fn;
-        column_y += (art_y_i + load2(tj + ART_XY)) * fn;
+        if (evflag)
+          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, force[0], force[1], 0.0, d[0], d[1],
+                       0.0);
+      } else {
+        // columns of A = sigma_i / rho_i^2 + sigma_j / rho_j^2 - Pi_ij I   (Eq. 11)
+        double2 column_x = stress_x_i + load2(tj + P_XX);
+        double2 column_y = stress_y_i + load2(tj + P_XY);
+        if (viscosity_flag) {
+          const double2 viscosity_x = {viscosity, 0.0}, viscosity_y = {0.0, viscosity};
+          column_x -= viscosity_x;
+          column_y -= viscosity_y;
+        }
+        // artificial stress (R_i + R_j) f_ij^n, Eq. 16-17; its work is
+        // Eq. 15's only when booked
+        double2 a_g = column_x * g[0] + column_y * g[1];
+        if (artificial_stress_flag) {
+          column_x += (art_x_i + load2(tj + ART_XX)) * fn;
+          column_y += (art_y_i + load2(tj + ART_XY)) * fn;
+          if (book_artificial_work) a_g = column_x * g[0] + column_y * g[1];
+        }
+        // energy, Eq. 15: -1/2 m_j (A : (v_ij (x) grad_i W))
+        const double work = dv[0] * a_g[0] + dv[1] * a_g[1];
+        const double2 force = (mi * mj) * (column_x * g[0] + column_y * g[1]);
+        force_i += force;
+        dei -= 0.5 * mj * work;
+        if (newton_pair || j < nlocal) {
+          add2(f[j], -force);
+          desph[j] -= 0.5 * mi * work;
+        }
+        if (evflag)
+          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, force[0], force[1], 0.0, d[0], d[1],
+                       0.0);
       }
-
-      const double2 force = (mi * mj) * (column_x * g[0] + column_y * g[1]);
-      force_i += force;
-      dei -= 0.5 * mj * work;
-      if (newton_pair || j < nlocal) {
-        add2(f[j], -force);
-        desph[j] -= 0.5 * mi * work;
-      }
-      if (evflag)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, force[0], force[1], 0.0, d[0], d[1], 0.0);
     }
     add2(f[i], force_i);
     desph[i] += dei;
@@ -899,27 +1062,31 @@ void PairSPHGranElastic::read_restart(FILE *fp)
 
 void PairSPHGranElastic::write_restart_settings(FILE *fp)
 {
-  const int flags[4] = {viscosity_flag, artificial_stress_flag, xsph_flag, corrected_gradient_flag};
+  const int flags[NFLAGS] = {viscosity_flag,          artificial_stress_flag,
+                            xsph_flag,               corrected_gradient_flag,
+                            corrected_momentum_flag, artificial_stress_work_flag};
   const double values[5] = {viscosity_alpha, viscosity_beta, artificial_stress_epsilon,
                             artificial_stress_exponent, xsph_epsilon};
-  fwrite(flags, sizeof(int), 4, fp);
+  fwrite(flags, sizeof(int), NFLAGS, fp);
   fwrite(values, sizeof(double), 5, fp);
 }
 
 void PairSPHGranElastic::read_restart_settings(FILE *fp)
 {
-  int flags[4];
+  int flags[NFLAGS];
   double values[5];
   if (comm->me == 0) {
-    utils::sfread(FLERR, flags, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, flags, sizeof(int), NFLAGS, fp, nullptr, error);
     utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
   }
-  MPI_Bcast(flags, 4, MPI_INT, 0, world);
+  MPI_Bcast(flags, NFLAGS, MPI_INT, 0, world);
   MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
   viscosity_flag = flags[0];
   artificial_stress_flag = flags[1];
   xsph_flag = flags[2];
   corrected_gradient_flag = flags[3];
+  corrected_momentum_flag = flags[4];
+  artificial_stress_work_flag = flags[5];
   viscosity_alpha = values[0];
   viscosity_beta = values[1];
   artificial_stress_epsilon = values[2];

@@ -86,6 +86,9 @@ class PairSPHGranElastic : public Pair {
  protected:
   // switches and constants of the settings line
   int viscosity_flag, artificial_stress_flag, xsph_flag, corrected_gradient_flag;
+  // momentum corrected: the angular-momentum-exact form (Bonet & Lok 1999);
+  // artificial_stress_work: its work enters the energy equation
+  int corrected_momentum_flag, artificial_stress_work_flag;
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon, artificial_stress_exponent;
   double xsph_epsilon;
@@ -121,15 +124,17 @@ class PairSPHGranElastic : public Pair {
   int colour_flag;
   Colour *colour;
   // the layout of stress_terms that the accessors above rely on
-  static constexpr int NSTRESS_RECORD = 8, SOUND_SLOT = 6, DENSITY_SLOT = 7;
+  static constexpr int NSTRESS_RECORD = 10, SOUND_SLOT = 8, DENSITY_SLOT = 9;
   int ntypes_plus_one;    // row length of the flattened per-type-pair tables
 
   void allocate();
   void grow_scratch();
   void compute_gradients();
   void compute_colour();
+  void compute_artificial_stress_correction();
   void update_particles();
   void compute_forces(int, int);
+  template <bool CORRECTED> void compute_pair_forces();
   void set_reference_density();
   void parse_coeff_values(int, int, char **, SPHGRAN::Material &, double &, double &);
 };

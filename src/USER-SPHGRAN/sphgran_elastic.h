@@ -83,6 +83,14 @@ inline Tensor2 artificial_stress(const Tensor2 &stress, double density, double e
   return r;
 }
 
+// sigma : L, the stress power per unit volume, of sigma = s - p I (Eq. 4)
+inline double stress_power(double pressure, const Tensor2 &deviatoric_stress,
+                           const Tensor2 &velocity_gradient)
+{
+  const Tensor2 sigma = deviatoric_stress - pressure * Tensor2::Identity();
+  return (sigma.array() * velocity_gradient.array()).sum();
+}
+
 // Total stress of Eq. 4, sigma = -p I + s, from the three stored deviatoric components.
 inline Tensor2 total_stress(double pressure, double s_xx, double s_yy, double s_xy)
 {
