@@ -33,6 +33,11 @@ def fit(path):
     approach, force = approach[loaded], force[loaded]
     k = float(np.sum(force * approach) / np.sum(approach * approach))
     upper = approach > 0.1 * approach.max()
+    if np.any(force[upper] <= 0.0):
+        first = approach[upper][force[upper] <= 0.0][0]
+        sys.exit(f"calibrate_dem: the column of {path} carries no force at an approach of {first * 1e6:.3g} um "
+                 "(over the upper 90% of the squeeze): its disks and walls do not stay in contact, so no "
+                 "stiffness can be fitted; check the contact settings of in.calibrate (-var rim_points, -var P)")
     deviation = float(np.max(np.abs(force[upper] - k * approach[upper]) / force[upper]))
     return approach, force, k, deviation
 
