@@ -3,11 +3,13 @@
 # compression of examples/jamming (200 lead disks of 37 SPH particles, two
 # cycles, about 16 minutes on 2 cores), its DEM twin examples/jamming-dem
 # (calibrated on the same SPH disks; seconds) and the elastic-disk example,
-# and write their figures as PNG files into out/. Safe to run again: a run whose
+# and write their figures as PNG files into out/, with an animation of the
+# first cycle (out/jamming-cycle.gif). Safe to run again: a run whose
 # decks and lmp binary are unchanged and whose output is complete is not
 # repeated, only plotted.
 #   SPHGRAN_JAMMING_ARGS="-var N 100" bash tools/main.sh   (a smaller scene)
 #   SPHGRAN_JAMMING_ARGS="-var P 19 -var normal average" bash tools/main.sh   (the paper's contact normal)
+#   SPHGRAN_JAMMING_ARGS="-var rim_points 0 -var momentum paper" bash tools/main.sh   (the defaults before 2026-12-17)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SPHGRAN_BUILD:-$top/build}
