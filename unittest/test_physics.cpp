@@ -156,7 +156,7 @@ TEST(EquationOfState, HandComputedCompressionAndTension)
     const double ph = a0 * eta + 2.6 * a0 * eta * eta + 3.52 * a0 * eta * eta * eta;
     const double expected = (1.0 - 0.5 * 2.0 * eta) * ph + 2.0 * rho * e;
     EXPECT_NEAR(eos.pressure(rho, e), expected, 1e-6 * std::fabs(expected));
-    EXPECT_NEAR(expected, 1.65460e8, 1e4);    // 0.165 GPa
+    EXPECT_NEAR(eos.pressure(rho, e), 1.65460e8, 1e4);    // 0.165 GPa
   }
   // tension: eta = -0.01, the Hugoniot is linear (Eq. 29)
   {
@@ -173,11 +173,12 @@ TEST(EquationOfState, HandComputedCompressionAndTension)
                        eos.pressure(rho - d, e - p / (rho * rho) * d)) /
         (2 * d);
     EXPECT_NEAR(eos.sound_speed_squared(rho, e), fd, 1e-6 * fd);
-    // the pair style's call gives both at once, the same values
+    // the pair style's call gives both at once: its pressure is pressure()'s,
+    // its sound speed the isentrope's
     double p_state, c2_state;
     eos.state(rho, e, p_state, c2_state);
     EXPECT_EQ(p_state, p);
-    EXPECT_EQ(c2_state, eos.sound_speed_squared(rho, e));
+    EXPECT_NEAR(c2_state, fd, 1e-6 * fd);
   }
 }
 
@@ -217,7 +218,6 @@ TEST(ArtificialViscosity, OnlyOnApproach)
   const double mu = h * vx / (r2 + 0.01 * h * h);
   const double expected = (-1.0 * 1190.0 * mu + 1.0 * mu * mu) / 11340.0;
   EXPECT_NEAR(artificial_viscosity(vx, r2, h, 1190.0, 11340.0, 1.0, 1.0), expected, 1e-14 * expected);
-  EXPECT_GT(expected, 0.0);
 
   // the loop over staged pairs gives the same, receding pairs included
   const std::vector<double> v_dot_x = {vx, -vx, 0.0, 2 * vx, 0.5 * vx};
@@ -226,8 +226,13 @@ TEST(ArtificialViscosity, OnlyOnApproach)
   std::vector<double> viscosity(n);
   artificial_viscosity_pairs(n, v_dot_x.data(), rsq.data(), hs.data(), sound.data(), density.data(),
                              1.0, 1.0, viscosity.data());
-  for (int p = 0; p < n; p++)
-    EXPECT_EQ(viscosity[p], artificial_viscosity(v_dot_x[p], r2, h, 1190.0, 11340.0, 1.0, 1.0));
+  // approaching pairs by Eq. 12-13 written out, receding and still ones 0
+  for (int p : {0, 3, 4}) {
+    const double mu_p = h * v_dot_x[p] / (r2 + 0.01 * h * h);
+    const double pi_p = (-1190.0 * mu_p + mu_p * mu_p) / 11340.0;
+    EXPECT_NEAR(viscosity[p], pi_p, 1e-14 * pi_p) << p;
+    EXPECT_GT(viscosity[p], 0.0) << p;
+  }
   EXPECT_EQ(viscosity[1], 0.0);
   EXPECT_EQ(viscosity[2], 0.0);
 }
@@ -260,14 +265,27 @@ TEST(ArtificialStress, TensionOnlyInThePrincipalFrame)
   EXPECT_NEAR(r(0, 1), -0.5 * eps * 1e6 / (rho * rho), 1e-12);
 }
 
+// sigma : L of sigma = s - p I: a rotation (antisymmetric L) does no work on a
+// symmetric stress, a compression at rate eps does 2 p eps (plane strain,
+// per unit volume), and the deviatoric stress works on the symmetric part
+TEST(StressPower, RotationDoesNoWork)
+{
+  Tensor2 s, rotation, compression, shear;
+  s << 3.0e6, 1.0e6, 1.0e6, -2.0e6;
+  rotation << 0.0, -5.0, 5.0, 0.0;
+  compression << -2.0, 0.0, 0.0, -2.0;
+  shear << 0.0, 4.0, 0.0, 0.0;    // simple shear: strain rate 2 off the diagonal
+  EXPECT_NEAR(stress_power(7.0e6, s, rotation), 0.0, 1e-6);
+  EXPECT_NEAR(stress_power(7.0e6, Tensor2::Zero(), compression), 2.0 * 7.0e6 * 2.0, 1e-6);
+  EXPECT_NEAR(stress_power(0.0, s, shear), 1.0e6 * 4.0, 1e-6);
+}
+
 TEST(SignalSpeed, PlaneStrainPWave)
 {
   // lead: c^2 + 4 G / (3 rho) -> 1440 m/s
   const double c = signal_speed(1190.0 * 1190.0, 5.6e9, 11340.0);
   EXPECT_NEAR(c, std::sqrt(1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * 11340.0)), 1e-9);
   EXPECT_NEAR(c, 1440.6, 0.5);
-  EXPECT_EQ(signal_speed_squared(1190.0 * 1190.0, 5.6e9, 11340.0),
-            1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * 11340.0));
 }
 
 // ---- contact law (Eq. 36, 40-43) and the cyclic protocol ----

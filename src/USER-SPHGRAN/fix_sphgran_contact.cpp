@@ -47,7 +47,7 @@ void sort_by_disk(std::vector<int> &pairs, int first, const tagint *molecule)
 /* ---------------------------------------------------------------------- */
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * M_PI / 180.0)), interior(1),
+    Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * MathConst::DEG2RAD)), interior(1),
     law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
     stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0),
     contacts_step(-1), foreign_pairs_stale(1), rim_points(0), rim_reach(0.0),
@@ -108,7 +108,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "critical_angle") == 0) {
       if (value <= 0.0 || value >= 180.0)
         error->all(FLERR, "Fix sphgran/contact: critical_angle must be in (0, 180) degrees");
-      cos_critical = std::cos(value * M_PI / 180.0);
+      cos_critical = std::cos(value * MathConst::DEG2RAD);
     } else if (strcmp(arg[iarg], "area") == 0) {
       if (value <= 0.0)
         error->all(FLERR, "Fix sphgran/contact: area (contact length per particle, in d0) must be > 0");

@@ -368,6 +368,9 @@ void PairSPHGranElastic::init_style()
     error->all(FLERR,
                "Pair style sphgran/elastic needs fix sphgran/integrate to move its particles "
                "(it supplies the velocity estimate and the XSPH motion)");
+  // the colour sums run only for a run whose fixes ask for them (their
+  // init() comes after this one), so an unfixed contact stops them
+  colour_flag = 0;
 
   // every particle must belong to a disk and have a mass
   const int nlocal = atom->nlocal;

@@ -58,7 +58,8 @@ class PairSPHGranElastic : public Pair {
   double pressure(int i) const;
 
   // For the contact styles. The colour function (Eq. 37) and its gradient
-  // (Eq. 39 without the sign) of owned atoms, computed once requested.
+  // (Eq. 39 without the sign) of owned atoms, computed in the runs whose
+  // fixes request it at their init().
   struct Colour {
     double value, gradient_x, gradient_y;
   };

@@ -10,6 +10,10 @@
 
 namespace SPHGRAN {
 
+// pi, as LAMMPS' MathConst::MY_PI (the physics headers stand without LAMMPS,
+// and M_PI is not standard C++)
+constexpr double PI = 3.14159265358979323846;
+
 // max(u, 0), exact and without a branch, so that loops using it vectorise
 inline double positive_part(double u)
 {
@@ -37,7 +41,7 @@ struct CubicSpline2D {
   CubicSpline2D() = default;
   explicit CubicSpline2D(double smoothing_length) :
       h(smoothing_length), inv_h(1.0 / smoothing_length),
-      alpha_d(15.0 / (7.0 * M_PI * smoothing_length * smoothing_length))
+      alpha_d(15.0 / (7.0 * PI * smoothing_length * smoothing_length))
   {
   }
 
