@@ -150,10 +150,14 @@ def main(argv=None):
             os.chdir(work)
             force, _, ring = brazilian.centre_stresses(n)
             os.chdir(cwd)
+            # against the closed form of the deck's two-point load, in units of the
+            # point load's 2F/(pi D) and 6F/(pi D) (at 7 particles the exact
+            # sigma_xx, cos 90 degrees, is zero)
             exact = brazilian.two_point_centre_stress(force, n)
-            err_xx, err_yy = ring[0] / exact[0] - 1, ring[1] / exact[1] - 1
+            scale = 2 * force / (math.pi * 2 * brazilian.RADIUS)
+            err_xx, err_yy = (ring[0] - exact[0]) / scale, (ring[1] - exact[1]) / (-3 * scale)
             rows.append(dict(method=f"SPH {n}", measure="brazilian", error=max(abs(err_xx), abs(err_yy)),
-                             detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}% (ring mean)",
+                             detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}% (ring mean, of the point load's)",
                              cost=seconds / simulated_ms))
             seconds, steps = run(lmp, column, work, {"P": n, "disks": 2})
             data = np.loadtxt(os.path.join(work, f"calibrate.{n}.2.dat"), comments="#")
