@@ -854,7 +854,8 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
    CORRECTED false, the paper's Eq. 15-16:
      f_ij = m_i m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I
                      + (R_i + R_j) f_ij^n) grad_i W_ij,
-     m_i de_i = -1/2 (v_i - v_j) . (f_ij without R) per pair and side.
+     m_i de_i = -1/2 (v_i - v_j) . f_ij per pair and side, R's part only
+     with artificial_stress_work yes (Eq. 15 leaves it out).
    CORRECTED true, Bonet & Lok (1999), with P_i = sigma_i B_i^-1 and
    Q_i = R_i Bf_i^-1 (Bf scaled to trace 2):
      f_ij = V_i V_j (P_i + P_j) grad_i W_ij - m_i m_j Pi_ij grad_i W_ij
