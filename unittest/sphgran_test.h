@@ -115,11 +115,11 @@ inline double relative_difference(const State &a, const State &b)
 // a run continued from a restart file against the same run uninterrupted:
 // the same state to round-off; removes the restart file
 inline void expect_restart_continues(const State &continued, const State &restarted,
-                                     const std::string &file)
+                                     const std::string &file, const std::string &label = "")
 {
   const double diff = relative_difference(continued, restarted);
-  EXPECT_LT(diff, 1e-12);
-  ::testing::Test::RecordProperty("restart_relative_difference", as_text(diff));
+  EXPECT_LT(diff, 1e-12) << label;
+  ::testing::Test::RecordProperty("restart_relative_difference" + label, as_text(diff));
   int me;
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (me == 0) std::remove(file.c_str());

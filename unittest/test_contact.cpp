@@ -164,8 +164,9 @@ Oblique oblique_collision(int particles, const std::string &normal, double offse
   EXPECT_NEAR(after.py, before.py, 1e-12 * scale) << particles << " " << normal;
   EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0) << particles << " " << normal;    // apart again
 
-  const double half = RADIUS + 0.2e-3, offset = offset_over_r * RADIUS;
-  const double angle = std::atan2(offset, 2.0 * half);    // line of centres
+  // the line of centres when the outlines touch (the disks approach along
+  // x at a constant offset; their centres start farther apart than 2 R)
+  const double angle = std::asin(0.5 * offset_over_r);
   const double normal_speed = 2.0 * std::cos(angle);
   const double relative_x = after.vbx - after.vax;
   Oblique o;
@@ -267,7 +268,7 @@ TEST(Collision, RimPointsStopTheSpin)
 {
   for (int particles : {61, 127})
     for (double offset : {0.2, 0.4, 0.6}) {
-      const Oblique o = oblique_collision(particles, "colour rim_points 2", offset);
+      const Oblique o = oblique_collision(particles, "colour rim_points 2", offset, "momentum paper");
       EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
       EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
       EXPECT_GT(o.restitution, 0.8) << particles << " " << offset;
@@ -291,6 +292,28 @@ TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
       EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
       EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
       EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
+    }
+}
+
+// Oblique, the outline law (normal outline): the contact integrates the
+// overlap of the disks' smooth outlines along them and pushes along the
+// line between each point and its nearest point of the other outline, so
+// it exerts no couple about either disk's centre beyond the outlines'
+// departure from circles. With the exact SPH the total angular momentum is
+// kept (< 1e-6 of L), the disks leave spinning at R omega < 3% of the 1 m/s
+// impact speed and deflect within 5% of frictionless rigid circles with
+// the measured restitution (the criteria of the smooth contact; measured
+// values in doc/fix_sphgran_contact.rst).
+TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
+{
+  for (int particles : {61, 127})
+    for (double offset : {0.2, 0.4, 0.6}) {
+      const Oblique o = oblique_collision(particles, "outline", offset);
+      EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
+      EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
+      EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
+      EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
+      EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.05) << particles << " " << offset;
     }
 }
 
@@ -329,7 +352,7 @@ RestingPair resting_pair(int particles, double distance, double turn, const std:
 // most; doc/fix_sphgran_contact.rst).
 TEST(Contact, ColourLawRegistrationScan)
 {
-  for (const std::string options : {"", "rim_points 2"})
+  for (const std::string options : {"", "rim_points 2", "normal outline"})
     for (int particles : {61, 127}) {
       const double dp = ring_spacing(particles, RADIUS);
       const double rim_spacing = 60.0 / outer_ring(particles);
@@ -360,7 +383,7 @@ TEST(Contact, ColourLawRegistrationScan)
           EXPECT_LT(*range.second / mean, 1.1) << where;
         }
         const std::string tag = std::to_string(particles) + "_" +
-            std::to_string((int) (overlap * 100)) + (rim_points ? "_rim_points_2" : "");
+            std::to_string((int) (overlap * 100)) + (rim_points ? "_" + options : "");
         ::testing::Test::RecordProperty("tangential_over_normal_" + tag, as_text(worst_ratio));
         ::testing::Test::RecordProperty("torque_over_FnR_" + tag, as_text(worst_torque));
         ::testing::Test::RecordProperty("Fn_min_over_mean_" + tag, as_text(*range.first / mean));
@@ -378,7 +401,7 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
   for (int particles : {19, 37, 61, 91}) {
     const double dp = ring_spacing(particles, RADIUS);
     const double rim_spacing = 60.0 / outer_ring(particles);
-    for (const std::string options : {"", "rim_points 2"})
+    for (const std::string options : {"", "rim_points 2", "normal outline"})
       for (double turn : {0.0, 0.5 * rim_spacing}) {
         EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, options).fx, 0.0)
             << particles << " turn " << turn << " " << options;
@@ -393,7 +416,7 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
 // without rim points.
 TEST(Wall, NormalImpactBalancesTheWallImpulse)
 {
-  for (const std::string options : {"", "rim_points 2"}) {
+  for (const std::string options : {"", "rim_points 2", "normal outline"}) {
     Lammps lmp;
     lmp.cmds(disk_scene(61, ""));
     const double wall = RADIUS + 0.1e-3;
@@ -413,7 +436,7 @@ TEST(Wall, NormalImpactBalancesTheWallImpulse)
     EXPECT_LT(p1, 0.0) << options;
     EXPECT_NEAR(p1 - p0, -impulse, 1e-9 * std::fabs(p0)) << options;
     EXPECT_LT(rightmost, wall) << options;
-    ::testing::Test::RecordProperty("wall_restitution" + std::string(options.empty() ? "" : "_rim_points_2"),
+    ::testing::Test::RecordProperty("wall_restitution" + std::string(options.empty() ? "" : "_" + options),
                                     as_text(-p1 / p0));
   }
 }
@@ -455,7 +478,7 @@ TEST(Wall, RimPointsCentreThePush)
   const int particles = 61;
   const double rim_spacing = 60.0 / outer_ring(particles);
   for (const std::string face : {"xlo", "xhi", "ylo", "yhi"})
-    for (const std::string options : {"", "rim_points 2"})
+    for (const std::string options : {"", "rim_points 2", "normal outline"})
       for (double overlap : {0.05, 0.15}) {
         std::vector<double> push;
         double worst_torque = 0.0;
@@ -475,7 +498,7 @@ TEST(Wall, RimPointsCentreThePush)
           EXPECT_LT(*range.second / mean, 1.1) << face << " " << overlap;
         }
         const std::string tag = face + "_" + std::to_string((int) (overlap * 100)) +
-            (options.empty() ? "" : "_rim_points_2");
+            (options.empty() ? "" : "_" + options);
         ::testing::Test::RecordProperty("wall_torque_over_FnR_" + tag, as_text(worst_torque));
         ::testing::Test::RecordProperty("wall_Fn_min_over_mean_" + tag, as_text(*range.first / mean));
         ::testing::Test::RecordProperty("wall_Fn_max_over_mean_" + tag, as_text(*range.second / mean));
@@ -493,7 +516,8 @@ TEST(Wall, RimPointsNeedTheContactFixFirst)
 }
 
 // A disk sliding on a wall across the boundary of two ranks: the rim points'
-// pushes on ghosts return to their owners, so 1 and 2 ranks agree.
+// (and the outline law's) pushes on ghosts return to their owners, so 1 and
+// 2 ranks agree.
 TEST(Wall, RimPointsOnOneRankAndTwoRanksAgree)
 {
   int nprocs, me;
@@ -501,34 +525,36 @@ TEST(Wall, RimPointsOnOneRankAndTwoRanksAgree)
   MPI_Comm_rank(MPI_COMM_WORLD, &me);
   if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
   const double dp = ring_spacing(61, RADIUS);
-  auto scene = disk_scene(61, "");
-  scene.insert(scene.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 3 0 0 1",
-                             "fix int all sphgran/integrate",
-                             "fix contact all sphgran/contact rim_points 2",
-                             "fix wall all sphgran/wall ylo " + std::to_string(-RADIUS + 0.1 * dp),
-                             "velocity all set 0.5 -0.5 NULL",
-                             "fix push all ave/time 1 1 1 f_wall[3] ave running"});
-  const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
-  State serial(fields.size());
-  double serial_push = 0.0;
-  if (me == 0) {
-    Lammps lmp(MPI_COMM_SELF);
+  for (const std::string options : {"rim_points 2", "normal outline"}) {
+    auto scene = disk_scene(61, "");
+    scene.insert(scene.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 3 0 0 1",
+                               "fix int all sphgran/integrate",
+                               "fix contact all sphgran/contact " + options,
+                               "fix wall all sphgran/wall ylo " + std::to_string(-RADIUS + 0.1 * dp),
+                               "velocity all set 0.5 -0.5 NULL",
+                               "fix push all ave/time 1 1 1 f_wall[3] ave running"});
+    const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+    State serial(fields.size());
+    double serial_push = 0.0;
+    if (me == 0) {
+      Lammps lmp(MPI_COMM_SELF);
+      lmp.cmds(scene);
+      lmp.cmd("run 1500");
+      serial = state_of(lmp, fields);
+      serial_push = lmp.equal("f_push");
+    }
+    broadcast(serial, 0);
+    MPI_Bcast(&serial_push, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    scene.insert(scene.begin() + 4, "processors 2 1 1");
+    Lammps lmp(MPI_COMM_WORLD);
     lmp.cmds(scene);
     lmp.cmd("run 1500");
-    serial = state_of(lmp, fields);
-    serial_push = lmp.equal("f_push");
+    EXPECT_GT(serial_push, 0.0) << options;
+    EXPECT_NEAR(lmp.equal("f_push"), serial_push, 1e-10 * serial_push) << options;
+    const double worst = relative_difference(serial, state_of(lmp, fields));
+    EXPECT_LT(worst, 1e-10) << options;
+    ::testing::Test::RecordProperty("wall_one_vs_two_ranks_" + options, as_text(worst));
   }
-  broadcast(serial, 0);
-  MPI_Bcast(&serial_push, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  scene.insert(scene.begin() + 4, "processors 2 1 1");
-  Lammps lmp(MPI_COMM_WORLD);
-  lmp.cmds(scene);
-  lmp.cmd("run 1500");
-  EXPECT_GT(serial_push, 0.0);
-  EXPECT_NEAR(lmp.equal("f_push"), serial_push, 1e-10 * serial_push);
-  const double worst = relative_difference(serial, state_of(lmp, fields));
-  EXPECT_LT(worst, 1e-10);
-  ::testing::Test::RecordProperty("wall_rim_points_one_vs_two_ranks", as_text(worst));
 }
 
 namespace {
@@ -583,6 +609,8 @@ TEST(Collision, OneRankAndTwoRanksAgree)
                                  normal);
   // the rim points' forces on ghosts return to their owners (reverse comm)
   one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "rim_points 2"), "colour_rim_points");
+  // the outline law's forces on ghosts too, and its chains across the ranks
+  one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline"), "outline");
 }
 
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing
@@ -644,10 +672,10 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
 {
   int nprocs;
   MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  for (const std::string options : {"", "rim_points 2"}) {
+  for (const std::string options : {"", "rim_points 2", "normal outline"}) {
     // written at step 2300 of the 2600 ('*' is the step)
     const std::string stem = "sphgran_contact_restart." + std::to_string(nprocs) +
-        (options.empty() ? "" : ".rim");
+        (options.empty() ? "" : options == "rim_points 2" ? ".rim" : ".outline");
     const std::string root = stem + ".*.bin", file = stem + ".2300.bin";
     const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
     State continued, restarted;
@@ -655,7 +683,12 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
     {
       Lammps lmp;
       lmp.cmds(two_disks(1.0, 0.3 * RADIUS, 61, options));
-      lmp.cmds({"restart 2300 " + root, "run 2600"});
+      // lists rebuilt at the step of the file and atoms never sorted (a run's
+      // setup sorts them), so that both runs sum the forces in the same
+      // order: the order alone makes 1e-12 here (a 1e-18 m displacement of
+      // one atom grows to 1.8e-12 over the 300 steps of contact)
+      lmp.cmds({"neigh_modify every 100 delay 0 check no", "atom_modify sort 0 0.0",
+                "restart 2300 " + root, "run 2600"});
       touching = lmp.equal("f_contact[1]");
       continued = state_of(lmp, fields);
     }
@@ -663,12 +696,12 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
       Lammps lmp;
       lmp.cmds({"read_restart " + file,
                 "neighbor " + std::to_string(0.3 * ring_spacing(61, RADIUS)) + " bin",
-                "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+                "neigh_modify every 100 delay 0 check no", "atom_modify sort 0 0.0", "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
                 "run 300"});
       restarted = state_of(lmp, fields);
     }
     EXPECT_GT(touching, 0.0) << options;    // the comparison covers contact
-    expect_restart_continues(continued, restarted, file);
+    expect_restart_continues(continued, restarted, file, options.empty() ? "" : "_" + options);
   }
 }
 

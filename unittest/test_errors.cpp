@@ -134,8 +134,10 @@ TEST(BadInput, ContactWallAndCyclic)
   expect_error(scene, "fix c all sphgran/contact rim_points 2 normal central",
                "rim_points refines the colour law only");
   expect_error(scene, "fix c all sphgran/contact interior maybe", "Expected boolean parameter");
+  expect_error(scene, "fix c all sphgran/contact rim_points 2 normal outline",
+               "rim_points refines the colour law only");
   expect_error(scene, "fix c all sphgran/contact normal radial",
-               "normal must be 'colour'.*'average' \\(Eq. 41\\) or 'central'");
+               "normal must be 'colour'.*'outline'.*'average' \\(Eq. 41\\) or 'central'");
   expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
   expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
   expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");

@@ -403,6 +403,109 @@ TEST(ContactLaw, CatmullRomRimPointsLieOnTheCircleOfTheRim)
   EXPECT_NEAR(std::atan2(y, x), 0.5 * step, 1e-12);    // halfway along the arc, by symmetry
 }
 
+// The outline law's geometry: the curve's derivative weights against finite
+// differences of its weights; the nearest point of a chain on a circle (a
+// 24-particle rim of radius 4) at the distance of the circle to within the
+// curve's error (1e-3 of the radius, above), along the radius to within
+// 2e-3 rad (that radial error, 4.4e-4, varies over a quarter spacing), and
+// on the line through p along `outward` to round-off (the force exerts no
+// couple), outside and inside; the same point from a guess one segment off.
+TEST(ContactLaw, OutlineNearestPointOfAChainOnACircle)
+{
+  for (double t : {0.0, 0.3, 0.7, 1.0}) {
+    double first[4], second[4], up[4], down[4], up_first[4], down_first[4], unused[4];
+    const double h = 1e-6;
+    SPHGRAN::catmull_rom_derivatives(t, first, second);
+    SPHGRAN::catmull_rom_weights(t + h, up);
+    SPHGRAN::catmull_rom_weights(t - h, down);
+    SPHGRAN::catmull_rom_derivatives(t + h, up_first, unused);
+    SPHGRAN::catmull_rom_derivatives(t - h, down_first, unused);
+    for (int m = 0; m < 4; m++) {
+      EXPECT_NEAR(first[m], (up[m] - down[m]) / (2 * h), 1e-8) << t;
+      EXPECT_NEAR(second[m], (up_first[m] - down_first[m]) / (2 * h), 1e-7) << t;
+    }
+  }
+  const double radius = 4.0, step = 2.0 * M_PI / 24.0;
+  std::vector<Vec2> chain;
+  for (int k = -3; k <= 3; k++) chain.push_back({radius * std::cos(k * step), radius * std::sin(k * step)});
+  for (double gap : {0.5, 0.05, -0.2})
+    for (double angle : {0.0, 0.3 * step, -0.8 * step, 1.4 * step}) {
+      const Vec2 p = {(radius + gap) * std::cos(angle), (radius + gap) * std::sin(angle)};
+      SPHGRAN::ChainPoint near;
+      near.first = -1;
+      ASSERT_TRUE(SPHGRAN::nearest_on_chain(p, chain.data(), (int) chain.size(), near)) << gap << " " << angle;
+      EXPECT_NEAR(near.signed_distance, gap, 1e-3 * radius) << gap << " " << angle;
+      const double radial = std::atan2(near.outward.y, near.outward.x);
+      EXPECT_NEAR(std::remainder(radial - angle, 2 * M_PI), 0.0, 2e-3) << gap << " " << angle;
+      const Vec2 r = {p.x - near.q.x, p.y - near.q.y};
+      EXPECT_NEAR(r.x * near.outward.y - r.y * near.outward.x, 0.0, 1e-14) << gap << " " << angle;
+      EXPECT_NEAR(dot(r, near.outward), near.signed_distance, 1e-14);
+      double sum = 0.0;
+      for (double b : near.beta) sum += b;
+      EXPECT_NEAR(sum, 1.0, 1e-14);
+      for (int guess : {near.first - 1, near.first + 1}) {
+        if (guess < 0 || guess + 3 >= (int) chain.size()) continue;
+        SPHGRAN::ChainPoint again;
+        again.first = guess;
+        ASSERT_TRUE(SPHGRAN::nearest_on_chain(p, chain.data(), (int) chain.size(), again));
+        EXPECT_NEAR(again.q.x, near.q.x, 1e-14);
+        EXPECT_NEAR(again.q.y, near.q.y, 1e-14);
+      }
+    }
+  // beyond the chain's end: no point
+  const Vec2 beyond = {radius * std::cos(5 * step), radius * std::sin(5 * step)};
+  SPHGRAN::ChainPoint none;
+  none.first = -1;
+  EXPECT_FALSE(SPHGRAN::nearest_on_chain(beyond, chain.data(), (int) chain.size(), none));
+}
+
+// The outline law's quadrature: for an overlap that is a parabola in t
+// (what a segment meets against a smooth outline), delta - k (t - t0)^2, the
+// nodes cover exactly the part where it is positive, so that they integrate
+// the elastic traction (proportional to the overlap) and its square to
+// round-off: (4/3) delta w and (16/15) delta^2 w with w the half width
+// sqrt(delta / k); a part reaching an end of the segment, two parts
+// (overlap positive at both ends), a top between samples that are all
+// negative, and nothing where both ends are farther out than `reject`.
+TEST(ContactLaw, OutlineQuadratureOfTheOverlappingPart)
+{
+  auto integrate = [](double delta, double k, double t0, double power, double reject = 10.0) {
+    auto overlap = [=](double t, double &slope) {
+      slope = -2.0 * k * (t - t0);
+      return delta - k * (t - t0) * (t - t0);
+    };
+    double t[SPHGRAN::OUTLINE_MAX_NODES], w[SPHGRAN::OUTLINE_MAX_NODES], unused;
+    const int n = SPHGRAN::penetrating_nodes(overlap, reject, t, w);
+    double sum = 0.0;
+    for (int i = 0; i < n; i++) sum += w[i] * std::pow(std::max(overlap(t[i], unused), 0.0), power);
+    return sum;
+  };
+  // inside the segment: half width 0.2 (centred) and 0.05 (between the samples at 0.5 and 1)
+  for (double t0 : {0.5, 0.8}) {
+    const double k = 25.0, delta = t0 == 0.5 ? 1.0 : 0.0625, half = std::sqrt(delta / k);
+    EXPECT_NEAR(integrate(delta, k, t0, 1.0), 4.0 / 3.0 * delta * half, 1e-14) << t0;
+    EXPECT_NEAR(integrate(delta, k, t0, 2.0), 16.0 / 15.0 * delta * delta * half, 1e-14) << t0;
+  }
+  // reaching past t = 1: the part from 0.9 to 1, the integral of delta - k (t - t0)^2 there
+  {
+    const double k = 4.0, t0 = 1.2, delta = k * 0.3 * 0.3;
+    const double exact = delta * 0.1 - k * (std::pow(-0.2, 3) - std::pow(-0.3, 3)) / 3.0;
+    EXPECT_NEAR(integrate(delta, k, t0, 1.0), exact, 1e-14);
+  }
+  // a dip: overlapping near both ends (k < 0), parts [0, 0.3] and [0.7, 1]
+  {
+    const double k = -1.0, t0 = 0.5, delta = -0.04;
+    const double part = delta * 0.3 - k * (std::pow(-0.2, 3) - std::pow(-0.5, 3)) / 3.0;
+    EXPECT_NEAR(integrate(delta, k, t0, 1.0), 2.0 * part, 1e-14);
+  }
+  // a top between samples that are all below zero: 0.25 wide around t = 0.25
+  EXPECT_NEAR(integrate(0.01, 0.64, 0.25, 1.0), 4.0 / 3.0 * 0.01 * 0.125, 1e-14);
+  // farther out than reject at both ends (a top inside that the caller's
+  // bound says cannot happen is not looked for)
+  EXPECT_EQ(integrate(0.01, 1.0, 0.5, 1.0, 0.15), 0.0);
+  EXPECT_GT(integrate(0.01, 1.0, 0.5, 1.0, 0.3), 0.0);
+}
+
 TEST(ContactLaw, PenetrationAndRepulsiveTraction)
 {
   const Vec2 n = {1, 0};

@@ -50,7 +50,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * MathConst::DEG2RAD)), interior(1),
     law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
     stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0),
-    contacts_step(-1), foreign_pairs_stale(1), rim_points(0), rim_reach(0.0),
+    contacts_step(-1), foreign_pairs_stale(1), rim_points(0), rim_reach(0.0), largest_spacing(0.0),
     energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
 {
   if (strcmp(group->names[igroup], "all") != 0)
@@ -83,11 +83,14 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
         law = AVERAGE;
       else if (strcmp(arg[iarg + 1], "central") == 0)
         law = CENTRAL;
+      else if (strcmp(arg[iarg + 1], "outline") == 0)
+        law = OUTLINE;
       else
         error->all(FLERR,
                    "Fix sphgran/contact: normal must be 'colour' (the gradient of the other "
-                   "disk's colour field, the default), 'average' (Eq. 41) or 'central' (along "
-                   "the line of the particle centres), not {}",
+                   "disk's colour field, the default), 'outline' (the overlap of the disks' "
+                   "smooth outlines), 'average' (Eq. 41) or 'central' (along the line of the "
+                   "particle centres), not {}",
                    arg[iarg + 1]);
       iarg += 2;
       continue;
@@ -162,7 +165,7 @@ void FixSPHGranContact::init()
   if (!pair)
     error->all(FLERR, "Fix sphgran/contact requires pair_style sphgran/elastic: it takes the "
                       "colour function, densities and sound speeds from it");
-  pair->request_colour();
+  if (law != OUTLINE) pair->request_colour();
 
   const int ntp1 = atom->ntypes + 1;
   detection_sq.assign(ntp1 * ntp1, 0.0);
@@ -177,14 +180,15 @@ void FixSPHGranContact::init()
       detection_sq[a * ntp1 + b] = d * d;
       cut = std::max(cut, d);
     }
-  // the rim points' carriers are up to one rim spacing beyond the particles'
-  if (law == COLOUR && rim_points > 0) {
-    double largest_spacing = 0.0;
-    for (int a = 1; a < ntp1; a++) largest_spacing = std::max(largest_spacing, pair->particle_spacing(a));
-    rim_reach = 1.5 * largest_spacing;
-    cut += rim_reach;
+  largest_spacing = 0.0;
+  for (int a = 1; a < ntp1; a++) largest_spacing = std::max(largest_spacing, pair->particle_spacing(a));
+  rim_reach = 1.5 * largest_spacing;
+  // the rim points' carriers are up to one rim spacing beyond the particles';
+  // the outline law's chains two rim spacings beyond the nearest rim particle
+  if (law == OUTLINE) cut = largest_spacing + 4.0 * rim_reach + 2.0 * neighbor->skin;
+  if (law == COLOUR && rim_points > 0) cut += rim_reach;
+  if (law == OUTLINE || (law == COLOUR && rim_points > 0))
     comm->cutghostuser = std::max(comm->cutghostuser, cut + neighbor->skin);
-  }
   // forces go to owned atoms only (post_force comes after the reverse
   // communication of forces), so every rank sees each pair it owns a side
   // of; the colour law sums over all of a particle's foreign neighbours
@@ -192,8 +196,8 @@ void FixSPHGranContact::init()
   // perpetual one would become the parent that LAMMPS trims the pair
   // style's half list from (with a zero cutoff in this version: an empty
   // list); an occasional list, built at each reneighbouring, is never one
-  const bool own_build = rim_points > 0;
-  auto req = neighbor->add_request(this, (law == COLOUR ? NeighConst::REQ_FULL
+  const bool own_build = rim_points > 0 || law == OUTLINE;
+  auto req = neighbor->add_request(this, (law == COLOUR || law == OUTLINE ? NeighConst::REQ_FULL
                                                         : NeighConst::REQ_NEWTON_OFF) |
                                        (own_build ? NeighConst::REQ_OCCASIONAL : 0));
   req->set_cutoff(own_build ? cut + neighbor->skin : cut);
@@ -248,6 +252,10 @@ void FixSPHGranContact::update_normals()
 void FixSPHGranContact::post_force(int vflag)
 {
   v_init(vflag);
+  if (law == OUTLINE) {
+    post_force_outline();
+    return;
+  }
   if (detect_now || update->ntimestep % every == 0) detect_boundary();
   detect_now = 0;
   update_normals();
@@ -514,10 +522,15 @@ void FixSPHGranContact::build_rim_segments()
     if (prev < 0 || b < 0 || next < 0) continue;
     const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
     if (dx * dx + dy * dy >= reach_sq) continue;
-    energy_share[a] = 1.0 / (rim_points + 1);
+    energy_share[a] = law == OUTLINE ? 0.0 : 1.0 / (rim_points + 1);
     // every complete segment (the walls use them all); foreign particles only
     // where a or b may touch another disk
     segment_atoms.insert(segment_atoms.end(), {prev, a, b, next});
+    if (law == OUTLINE) {
+      outline_chains(a, b);
+      segment_first.push_back((int) segment_j.size());
+      continue;
+    }
     if (candidate[a] == 0.0 && candidate[b] == 0.0) {
       segment_first.push_back((int) segment_j.size());
       continue;
@@ -799,6 +812,210 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
                                   0.5 * (point.y + pj.y)});
         }
       });
+    }
+  }
+  comm->reverse_comm(this);
+  double **f = atom->f;
+  for (int i = 0; i < nlocal; i++) {
+    f[i][0] += rim_force[i][0];
+    f[i][1] += rim_force[i][1];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the outline law's chains for the owned segment a -> b: per foreign disk
+   whose nearest rim particle may come within touching distance of the
+   segment before the next build, its rim particles up to 2.5 rim spacings
+   farther, on the same side of that disk (normals within 90 degrees of the
+   nearest's), in the order of its outline (along its counter-clockwise
+   tangent); appended to segment_j
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::outline_chains(int a, int b)
+{
+  double **x = atom->x;
+  const tagint *molecule = atom->molecule;
+  const double mid_x = 0.5 * (x[a][0] + x[b][0]), mid_y = 0.5 * (x[a][1] + x[b][1]);
+  const double touch = 0.5 * rim_reach + largest_spacing + 2.0 * neighbor->skin;
+  const double reach = touch + 2.5 * rim_reach;
+  struct Near {
+    int j;
+    tagint disk;
+    double distance_sq, along;
+  };
+  std::vector<Near> near;
+  const int *jlist = list->firstneigh[a];
+  for (int jj = 0; jj < list->numneigh[a]; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    if (molecule[j] == molecule[a] || rim_normal[j][0] == 0.0) continue;
+    const double dx = x[j][0] - mid_x, dy = x[j][1] - mid_y;
+    const double rsq = dx * dx + dy * dy;
+    if (rsq < reach * reach) near.push_back({j, molecule[j], rsq, 0.0});
+  }
+  std::sort(near.begin(), near.end(), [](const Near &p, const Near &q) {
+    return p.disk != q.disk ? p.disk < q.disk : p.distance_sq < q.distance_sq;
+  });
+  for (size_t run = 0; run < near.size();) {
+    size_t end = run;
+    while (end < near.size() && near[end].disk == near[run].disk) end++;
+    const int nearest = near[run].j;
+    if (near[run].distance_sq < touch * touch) {
+      const double nx = rim_normal[nearest][1], ny = rim_normal[nearest][2];
+      std::vector<Near> chain;
+      for (size_t k = run; k < end; k++) {
+        const int j = near[k].j;
+        if (nx * rim_normal[j][1] + ny * rim_normal[j][2] <= 0.0) continue;
+        chain.push_back(near[k]);
+        chain.back().along = -(x[j][0] - x[nearest][0]) * ny + (x[j][1] - x[nearest][1]) * nx;
+      }
+      std::sort(chain.begin(), chain.end(), [](const Near &p, const Near &q) { return p.along < q.along; });
+      for (const Near &link : chain) segment_j.push_back(link.j);
+    }
+    run = end;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the outline law: rim particles and segments at each build (as for rim
+   points), then the segments' forces (outline_forces)
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::post_force_outline()
+{
+  // collective (it communicates): every rank builds at the same steps
+  if (neighbor->ago == 0 || foreign_pairs_stale) {
+    neighbor->build_one(list);
+    detect_rim();
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = rim_normal[i][c];
+    build_rim_segments();
+  }
+  foreign_pairs_stale = 0;
+  double nboundary = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) nboundary += boundary[i][FLAG];
+  double ncontacts = 0.0, couple = 0.0, deepest = 0.0;
+  outline_forces(ncontacts, couple, deepest);
+  stats[0] = ncontacts;
+  stats[1] = nboundary;
+  stats[2] = deepest;
+  stats[3] = couple;
+}
+
+/* ----------------------------------------------------------------------
+   each owned segment's overlap with each foreign disk's outline, integrated
+   along the segment (sphgran_contact.h, penetrating_nodes) with half of the
+   Eq. 36/43 traction per unit length of area x d: at each node the force
+   on the segment's point x_t acts along the line from its nearest point
+   x_u of the other curve, on the four particles of each curve by their
+   weights; ghosts' shares return to their owners. One record per segment
+   and disk (force on the other disk, at the force-weighted mean of the
+   nodes' midpoints).
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double &deepest)
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) rim_force[i][0] = rim_force[i][1] = 0.0;
+  contacts.clear();
+  const int nsegments = (int) segment_first.size() - 1;
+  struct Node {
+    CurveSample a;
+    ChainPoint near;
+  };
+  for (int s = 0; s < nsegments; s++) {
+    if (segment_first[s + 1] == segment_first[s]) continue;
+    const int *parents = &segment_atoms[4 * s];
+    const int a = parents[1];
+    const auto &pa = pair->particle(a);
+    const double d_a = pair->particle_spacing(pa.type);
+    // Eq. 43's W_ij V_j for one partner at the touching distance, as in the colour law
+    const double touching_weight = pa.volume * pair->kernel(pa.type, pa.type).value(d_a);
+    Vec2 curve_a[4];
+    for (int m = 0; m < 4; m++) curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
+    for (int run = segment_first[s]; run < segment_first[s + 1];) {
+      const tagint disk = pair->particle(segment_j[run]).molecule;
+      int end = run;
+      while (end < segment_first[s + 1] && pair->particle(segment_j[end]).molecule == disk) end++;
+      const int *chain = &segment_j[run];
+      const int length = std::min(end - run, (int) MAX_CHAIN);
+      run = end;
+      if (length < 4) continue;
+      const double touching = 0.5 * (d_a + pair->particle_spacing(pair->particle(chain[0]).type));
+      Vec2 chain_x[MAX_CHAIN];
+      for (int k = 0; k < length; k++) chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
+      // a cheap estimate first: the height of a and b over the tangent line
+      // of the nearest chain particle (its normal of the last build); the
+      // curve departs from that line by less than 0.1 d within half a spacing
+      auto height_of = [&](const Vec2 &p) {
+        const int nearest = nearest_chain_particle(p, chain_x, length);
+        const double *normal = rim_normal[chain[nearest]];
+        return (p.x - chain_x[nearest].x) * normal[1] + (p.y - chain_x[nearest].y) * normal[2];
+      };
+      if (std::min(height_of(curve_a[1]), height_of(curve_a[2])) > touching + (RIM_SKIP + 0.1) * d_a)
+        continue;
+      // the overlap of the point at t with the chain's curve, and the node's geometry
+      int hint = -1;
+      auto overlap_at = [&](double t, Node &node, double &slope) {
+        node.a = catmull_rom_sample(curve_a, t);
+        node.near.first = hint;    // the chain segment of the last point: a good guess
+        if (!nearest_on_chain(node.a.point, chain_x, length, node.near)) {
+          slope = 0.0;
+          return -std::numeric_limits<double>::max();
+        }
+        hint = node.near.first;
+        slope = -dot(node.near.outward, node.a.tangent);    // the distance grows along outward
+        return touching - node.near.signed_distance;
+      };
+      Node scratch;
+      double t[OUTLINE_MAX_NODES], w[OUTLINE_MAX_NODES];
+      const int nnodes = penetrating_nodes(
+          [&](double tn, double &slope) { return overlap_at(tn, scratch, slope); }, RIM_SKIP * d_a, t, w);
+      double total_x = 0.0, total_y = 0.0, where_x = 0.0, where_y = 0.0, weight = 0.0;
+      for (int n = 0; n < nnodes; n++) {
+        Node node;
+        double slope;
+        const double overlap = overlap_at(t[n], node, slope);
+        if (overlap <= 0.0) continue;
+        Vec2 v_p = {0.0, 0.0}, v_q = {0.0, 0.0};
+        const int *other = chain + node.near.first;
+        const Vec2 &outward = node.near.outward;
+        for (int m = 0; m < 4; m++) {
+          const auto &pm = pair->particle(parents[m]), &qm = pair->particle(other[m]);
+          v_p.x += node.a.beta[m] * pm.vx;
+          v_p.y += node.a.beta[m] * pm.vy;
+          v_q.x += node.near.beta[m] * qm.vx;
+          v_q.y += node.near.beta[m] * qm.vy;
+        }
+        const double rate = -((v_p.x - v_q.x) * outward.x + (v_p.y - v_q.y) * outward.y);
+        const double traction = colour_traction(a, other[1], overlap, rate);
+        deepest = std::max(deepest, overlap / d_a);
+        if (traction <= 0.0) continue;
+        const double push = 0.5 * area_factor * d_a * w[n] * touching_weight * traction;
+        const double fx = push * outward.x, fy = push * outward.y;    // on x_t
+        for (int m = 0; m < 4; m++) {
+          rim_force[parents[m]][0] += node.a.beta[m] * fx;
+          rim_force[parents[m]][1] += node.a.beta[m] * fy;
+          rim_force[other[m]][0] -= node.near.beta[m] * fx;
+          rim_force[other[m]][1] -= node.near.beta[m] * fy;
+        }
+        const Vec2 &q = node.near.q;
+        const double rx = node.a.point.x - q.x, ry = node.a.point.y - q.y;
+        if (evflag) {
+          double v[6] = {rx * fx, ry * fy, 0.0, rx * fy, 0.0, 0.0};
+          int owner[1] = {a};
+          v_tally(1, owner, 1.0, v);
+        }
+        couple += rx * fy - ry * fx;
+        total_x += fx;
+        total_y += fy;
+        where_x += push * 0.5 * (node.a.point.x + q.x);
+        where_y += push * 0.5 * (node.a.point.y + q.y);
+        weight += push;
+      }
+      if (weight <= 0.0) continue;
+      ncontacts += 1.0;
+      // force on the other disk from this segment's
+      contacts.push_back({pa.molecule, disk, -total_x, -total_y, where_x / weight, where_y / weight});
     }
   }
   comm->reverse_comm(this);

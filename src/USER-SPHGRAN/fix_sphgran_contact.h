@@ -69,14 +69,16 @@ class FixSPHGranContact : public Fix {
   // energy (1, or 1 / (N + 1) on a rim with points)
   int points_per_segment() const { return rim_points; }
   const std::vector<int> &rim_segments() const { return segment_atoms; }
-  double energy_share_of(int i) const { return rim_points > 0 ? energy_share[i] : 1.0; }
+  double energy_share_of(int i) const { return rim_points > 0 || law == OUTLINE ? energy_share[i] : 1.0; }
+  // the outline law (normal outline): the segments carry the whole contact
+  bool outline_law() const { return law == OUTLINE; }
 
  private:
   double threshold;        // colour below this marks a boundary particle
   double cos_critical;     // cos of the critical angle of Eq. 41
   int interior;            // boundary particles also meet the other disk's interior ones
-  enum Law { AVERAGE, CENTRAL, COLOUR };
-  int law;                 // the pair normal: Eq. 41, x_j - x_i, or the colour law
+  enum Law { AVERAGE, CENTRAL, COLOUR, OUTLINE };
+  int law;                 // the pair normal: Eq. 41, x_j - x_i, the colour law or the outline law
   double area_factor;      // contact length A_i per boundary particle, in d0
   int every;               // steps between boundary re-detections
   double **boundary;       // per atom: flag (0/1), outward normal x, y
@@ -99,7 +101,8 @@ class FixSPHGranContact : public Fix {
   static constexpr int NSLOT = 4;
   static constexpr int DEEPEST = 2 * NSLOT;    // a last column: the deepest penetration / d
   static constexpr int SLOT_COLUMNS = 2 * NSLOT + 1;
-  static constexpr double RIM_SKIP = 0.15;    // rim points skipped where both ends are this far out (d)
+  static constexpr double RIM_SKIP = 0.15;
+  static constexpr int MAX_CHAIN = 16;    // rim particles of one disk near one segment    // rim points skipped where both ends are this far out (d)
   std::vector<double> reference_colour, reference_slope, reference_diameter;
   SPHGRAN::ColourReference reference_of(tagint disk) const
   {
@@ -118,7 +121,8 @@ class FixSPHGranContact : public Fix {
   // next, local or ghost) and the foreign particles near it, sorted by disk
   int rim_points;
   double rim_reach;        // the farthest a rim neighbour may be; the list's extension
-  double *energy_share;    // per atom: 1, or 1 / (N + 1) on a rim with points
+  double largest_spacing;    // of all particle types
+  double *energy_share;    // per atom: 1, or 1 / (N + 1) on a rim with points (0 with the outline law)
   double **rim_force;      // per atom and ghost: the points' forces, until the reverse comm
   double **rim_normal;     // per atom and ghost, at builds: on the rim (0/1), outward normal
   std::vector<int> segment_atoms, segment_first, segment_j;
@@ -132,6 +136,13 @@ class FixSPHGranContact : public Fix {
   void detect_rim();
   void build_rim_segments();
   void rim_point_forces(double &ncontacts, double &couple, double &deepest);
+
+  // outline law (sphgran_contact.h, penetrating_nodes): per segment, the
+  // rim particles of each foreign disk it may touch before the next build,
+  // in the order of that disk's outline (counter-clockwise), in segment_j
+  void outline_chains(int a, int b);
+  void post_force_outline();
+  void outline_forces(double &ncontacts, double &couple, double &deepest);
 
   void detect_boundary();
   void update_normals();

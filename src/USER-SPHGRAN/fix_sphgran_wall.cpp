@@ -140,8 +140,9 @@ void FixSPHGranWall::init()
       contact_index = n;
     }
   }
-  if (contact && contact->points_per_segment() > 0 && !mirror && contact_index > wall_index)
-    error->all(FLERR, "Fix sphgran/wall {} uses the rim points of fix sphgran/contact {}: define "
+  if (contact && (contact->points_per_segment() > 0 || contact->outline_law()) && !mirror &&
+      contact_index > wall_index)
+    error->all(FLERR, "Fix sphgran/wall {} uses the rim segments of fix sphgran/contact {}: define "
                       "the contact fix before the wall fix",
                id, contact->id);
 }
@@ -227,10 +228,12 @@ void FixSPHGranWall::post_force(int /*vflag*/)
   for (int k = 0; k < NFACES; k++) wall_force[k] = wall_moment[k] = 0.0;
   pushes.clear();
   const bool points = !mirror && contact && contact->points_per_segment() > 0;
+  const bool outline = !mirror && contact && contact->outline_law();
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double share = points ? contact->energy_share_of(i) : 1.0;
+    const double share = points || outline ? contact->energy_share_of(i) : 1.0;
+    if (share == 0.0) continue;
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const double distance = (x[i][k / 2] - position[k]) * inward_sign(k);    // inside
@@ -244,7 +247,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
       pushes.push_back({i, k, push * n_w.x, push * n_w.y});
     }
   }
-  if (points) rim_point_pushes();
+  if (points || outline) segment_pushes();
 }
 
 /* ----------------------------------------------------------------------
@@ -291,58 +294,86 @@ double FixSPHGranWall::wall_push(int i, int face, double distance, const Vec2 &v
 }
 
 /* ----------------------------------------------------------------------
-   the rim points of fix sphgran/contact (rim_points N) against the walls:
-   each point on the Catmull-Rom curve of its segment (sphgran_contact.h)
-   gets 1 / (N + 1) of a particle's push, which acts on the segment's four
-   particles by the curve's weights (force and moment exact); ghosts'
-   shares return to their owners. A segment whose ends are both more than
-   0.6 d0 inside the container is skipped: its points lie within 0.04 d0
-   (the chord's sagitta) of the arc between them, beyond the d0/2 of reach.
+   the rim segments of fix sphgran/contact against the walls, at points on
+   each segment's Catmull-Rom curve (sphgran_contact.h) whose pushes act on
+   the segment's four particles by the curve's weights (force and moment
+   exact); ghosts' shares return to their owners.
+   Rim points (rim_points N): N points, each with 1 / (N + 1) of a
+   particle's push; a segment whose ends are both more than 0.6 d0 inside
+   the container is skipped (its points lie within 0.04 d0, the chord's
+   sagitta, of the arc between them, beyond the d0/2 of reach).
+   Outline law (normal outline): the segment's outline (the curve offset by
+   d0/2) overlaps the wall by d0/2 - z(t), z the curve's height over the
+   wall; the Eq. 36/43 traction against a rigid counterface is integrated
+   along the segment where it overlaps (penetrating_nodes), whole (the wall
+   has no outline of its own), per unit length of area x d0, with Eq. 43's
+   W V for one partner at the touching distance, as against another disk.
 ------------------------------------------------------------------------- */
 
-void FixSPHGranWall::rim_point_pushes()
+void FixSPHGranWall::segment_pushes()
 {
   double **x = atom->x, **vest = atom->vest;
   const int *mask = atom->mask, *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const bool outline = contact->outline_law();
   const int npoints = contact->points_per_segment();
   const std::vector<int> &segments = contact->rim_segments();
-  const double share = 1.0 / (npoints + 1);
   if ((int) rim_force.size() < 2 * nall) rim_force.resize(2 * nall);
   std::fill(rim_force.begin(), rim_force.begin() + 2 * nall, 0.0);
 
   for (size_t s = 0; s + 3 < segments.size(); s += 4) {
     const int *parents = &segments[s];
-    const int a = parents[1], b = parents[2];
+    const int a = parents[1], itype = type[a];
     if (!(mask[a] & groupbit)) continue;
-    const double d0 = pair->particle_spacing(type[a]);
+    const double d0 = pair->particle_spacing(itype);
+    const PenaltyParameters penalty = rigid_penalty_parameters(
+        pair->density(a), pair->sound_speed(a), pair->material(itype).E, d0);
+    const double touching_weight = pair->volume(a) * pair->kernel(itype, itype).value(d0);
+    Vec2 curve[4];
+    for (int m = 0; m < 4; m++) curve[m] = {x[parents[m]][0], x[parents[m]][1]};
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const int axis = k / 2;
       const double sign = inward_sign(k);
-      const double nearer_end =
-          std::min((x[a][axis] - position[k]) * sign, (x[b][axis] - position[k]) * sign);
-      if (nearer_end >= 0.6 * d0) continue;
-      for (int p = 1; p <= npoints; p++) {
-        double beta[4];
-        catmull_rom_weights((double) p / (npoints + 1), beta);
-        double point[2] = {0.0, 0.0};
+      auto height = [&](const Vec2 &p) { return ((axis == 0 ? p.x : p.y) - position[k]) * sign; };
+      double t[OUTLINE_MAX_NODES], w[OUTLINE_MAX_NODES];
+      int nnodes = 0;
+      if (outline) {
+        auto overlap_at = [&](double tn, double &slope) {
+          const CurveSample sample = catmull_rom_sample(curve, tn);
+          slope = -(axis == 0 ? sample.tangent.x : sample.tangent.y) * sign;
+          return 0.5 * d0 - height(sample.point);
+        };
+        nnodes = penetrating_nodes(overlap_at, 0.15 * d0, t, w);
+      } else if (std::min(height(curve[1]), height(curve[2])) < 0.6 * d0) {
+        for (; nnodes < npoints; nnodes++) {
+          t[nnodes] = (double) (nnodes + 1) / (npoints + 1);
+          w[nnodes] = 1.0 / (npoints + 1);
+        }
+      }
+      const Vec2 n_w = inward[k];
+      for (int n = 0; n < nnodes; n++) {
+        const CurveSample sample = catmull_rom_sample(curve, t[n]);
         Vec2 velocity = {0.0, 0.0};
         for (int m = 0; m < 4; m++) {
-          point[0] += beta[m] * x[parents[m]][0];
-          point[1] += beta[m] * x[parents[m]][1];
-          velocity.x += beta[m] * vest[parents[m]][0];
-          velocity.y += beta[m] * vest[parents[m]][1];
+          velocity.x += sample.beta[m] * vest[parents[m]][0];
+          velocity.y += sample.beta[m] * vest[parents[m]][1];
         }
-        const double push = share * wall_push(a, k, (point[axis] - position[k]) * sign, velocity);
+        double push;
+        if (outline) {
+          const double approach = speed[k] * sign - dot(velocity, n_w);
+          push = area_factor * d0 * w[n] * touching_weight *
+              contact_traction(0.5 * d0 - height(sample.point), approach, penalty);
+        } else {
+          push = w[n] * wall_push(a, k, height(sample.point), velocity);
+        }
         if (push <= 0.0) continue;
-        const Vec2 n_w = inward[k];
         for (int m = 0; m < 4; m++) {
-          rim_force[2 * parents[m]] += beta[m] * push * n_w.x;
-          rim_force[2 * parents[m] + 1] += beta[m] * push * n_w.y;
+          rim_force[2 * parents[m]] += sample.beta[m] * push * n_w.x;
+          rim_force[2 * parents[m] + 1] += sample.beta[m] * push * n_w.y;
         }
         wall_force[k] += push;
-        wall_moment[k] += push * point[k < 2 ? 1 : 0];
+        wall_moment[k] += push * (k < 2 ? sample.point.y : sample.point.x);
         pushes.push_back({a, k, push * n_w.x, push * n_w.y});
       }
     }

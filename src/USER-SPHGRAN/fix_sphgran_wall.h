@@ -76,7 +76,7 @@ class FixSPHGranWall : public Fix {
   void update_positions(bool first);
   void check_placement();
   double wall_push(int i, int face, double distance, const SPHGRAN::Vec2 &velocity) const;
-  void rim_point_pushes();
+  void segment_pushes();
 };
 
 }    // namespace LAMMPS_NS

@@ -9,7 +9,9 @@
 #ifndef LMP_SPHGRAN_CONTACT_H
 #define LMP_SPHGRAN_CONTACT_H
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace SPHGRAN {
 
@@ -211,6 +213,231 @@ inline void catmull_rom_weights(double t, double beta[4])
   beta[1] = 0.5 * (2.0 - 5.0 * t2 + 3.0 * t3);
   beta[2] = 0.5 * (t + 4.0 * t2 - 3.0 * t3);
   beta[3] = 0.5 * (-t2 + t3);
+}
+
+// The outline law (fix sphgran/contact normal outline, a reading beyond the
+// paper that keeps Eq. 36's penalty and Eq. 42-43's damping). A disk's
+// outline is the Catmull-Rom curve through its rim particles (above) offset
+// by d/2; two outlines overlap by (d_A + d_B)/2 - s, s the signed distance
+// (negative inside) of a point of A's curve from B's curve. Each rim segment
+// of A integrates the Eq. 36 traction of that overlap along itself over the
+// parts where it overlaps (penetrating_nodes), with half of it (B's segments
+// do the same against A); at each node the force acts on the line through
+// the point and its nearest point of B's curve, spread by the curves'
+// weights over the four particles of each (momenta exact; elastic part the
+// gradient of the overlap energy, so that sliding gains nothing; no couple
+// about a disk's centre beyond its curve's departure from a circle).
+inline void catmull_rom_derivatives(double t, double first[4], double second[4])
+{
+  const double t2 = t * t;
+  first[0] = 0.5 * (-1.0 + 4.0 * t - 3.0 * t2);
+  first[1] = 0.5 * (-10.0 * t + 9.0 * t2);
+  first[2] = 0.5 * (1.0 + 8.0 * t - 9.0 * t2);
+  first[3] = 0.5 * (-2.0 * t + 3.0 * t2);
+  second[0] = 2.0 - 3.0 * t;
+  second[1] = -5.0 + 9.0 * t;
+  second[2] = 4.0 - 9.0 * t;
+  second[3] = -1.0 + 3.0 * t;
+}
+
+// the point of the Catmull-Rom curve through c[0..3] at t, its derivative
+// in t and the weights of the four particles
+struct CurveSample {
+  Vec2 point, tangent;
+  double beta[4];
+};
+
+inline CurveSample catmull_rom_sample(const Vec2 c[4], double t)
+{
+  CurveSample sample;
+  double along[4], unused[4];
+  catmull_rom_weights(t, sample.beta);
+  catmull_rom_derivatives(t, along, unused);
+  sample.point = sample.tangent = {0.0, 0.0};
+  for (int m = 0; m < 4; m++) {
+    sample.point.x += sample.beta[m] * c[m].x;
+    sample.point.y += sample.beta[m] * c[m].y;
+    sample.tangent.x += along[m] * c[m].x;
+    sample.tangent.y += along[m] * c[m].y;
+  }
+  return sample;
+}
+
+// the parameter u of the point of the Catmull-Rom curve through c[0..3]
+// (between c[1] and c[2]) nearest to p: Newton on (q(u) - p) . q'(u) = 0
+// from the projection on the chord, to convergence (so that the result does
+// not depend on where it started); may leave [0, 1] when the nearest point
+// lies on a neighbouring segment
+inline double nearest_curve_parameter(const Vec2 &p, const Vec2 c[4])
+{
+  const Vec2 chord = {c[2].x - c[1].x, c[2].y - c[1].y};
+  double u = ((p.x - c[1].x) * chord.x + (p.y - c[1].y) * chord.y) / dot(chord, chord);
+  for (int iteration = 0; iteration < 8; iteration++) {
+    double beta[4], first[4], second[4];
+    catmull_rom_weights(u, beta);
+    catmull_rom_derivatives(u, first, second);
+    Vec2 q = {-p.x, -p.y}, dq = {0.0, 0.0}, ddq = {0.0, 0.0};
+    for (int m = 0; m < 4; m++) {
+      q.x += beta[m] * c[m].x;
+      q.y += beta[m] * c[m].y;
+      dq.x += first[m] * c[m].x;
+      dq.y += first[m] * c[m].y;
+      ddq.x += second[m] * c[m].x;
+      ddq.y += second[m] * c[m].y;
+    }
+    const double curvature_term = dot(dq, dq) + dot(q, ddq);
+    if (curvature_term <= 0.0) break;    // beyond the centre of curvature: keep the estimate
+    const double step = dot(q, dq) / curvature_term;
+    u -= step;
+    if (std::fabs(step) < 1.0e-11) break;    // quadratic convergence: u is at round-off
+  }
+  return u;
+}
+
+// The point of a chain's curve nearest to p. The chain is a disk's rim
+// particles in the order of its outline (counter-clockwise, length >= 4);
+// its curve is the Catmull-Rom curve through them. first (in/out) picks the
+// chain segment (first + 1, first + 2): on entry a guess (< 0: the side of
+// the nearest chain particle on which p lies), on return the one used. q
+// and its weights beta on chain[first..first + 3]; outward the unit vector
+// along the line from q to p that points out of the disk (the disk's
+// outward normal at q where q is p's foot); signed_distance of p along it
+// (negative inside). False where the nearest point lies beyond the chain.
+inline int nearest_chain_particle(const Vec2 &p, const Vec2 *chain, int length)
+{
+  int nearest = 0;
+  double nearest_sq = std::numeric_limits<double>::max();
+  for (int k = 0; k < length; k++) {
+    const double dx = chain[k].x - p.x, dy = chain[k].y - p.y;
+    if (dx * dx + dy * dy < nearest_sq) {
+      nearest_sq = dx * dx + dy * dy;
+      nearest = k;
+    }
+  }
+  return nearest;
+}
+
+struct ChainPoint {
+  Vec2 q, outward;
+  double beta[4];
+  double signed_distance;
+  int first;
+};
+
+inline bool nearest_on_chain(const Vec2 &p, const Vec2 *chain, int length, ChainPoint &out)
+{
+  int first = out.first;
+  if (first < 0) {
+    const int nearest = nearest_chain_particle(p, chain, length);
+    const Vec2 &ahead = chain[std::min(nearest + 1, length - 1)], &behind = chain[std::max(nearest - 1, 0)];
+    const double side = (p.x - chain[nearest].x) * (ahead.x - behind.x) + (p.y - chain[nearest].y) * (ahead.y - behind.y);
+    first = side >= 0.0 ? nearest - 1 : nearest - 2;
+  }
+  double u = 0.0;
+  for (int attempt = 0; attempt < 3; attempt++) {
+    if (first < 0 || first + 3 >= length) return false;
+    u = nearest_curve_parameter(p, chain + first);
+    if (u < 0.0 && first > 0)
+      first--;
+    else if (u > 1.0 && first + 4 < length)
+      first++;
+    else
+      break;
+  }
+  const CurveSample sample = catmull_rom_sample(chain + first, std::min(std::max(u, 0.0), 1.0));
+  for (int m = 0; m < 4; m++) out.beta[m] = sample.beta[m];
+  out.q = sample.point;
+  const Vec2 &tangent = sample.tangent;
+  out.first = first;
+  // the line through q and p (a force along it exerts no couple); the
+  // tangent only says which way is out (the curve runs counter-clockwise)
+  const Vec2 r = {p.x - out.q.x, p.y - out.q.y};
+  const double distance = std::sqrt(dot(r, r));
+  const double tangent_length = std::sqrt(dot(tangent, tangent));
+  out.signed_distance = r.x * tangent.y - r.y * tangent.x >= 0.0 ? distance : -distance;
+  if (distance > 1.0e-12 * tangent_length)
+    out.outward = {r.x / out.signed_distance, r.y / out.signed_distance};
+  else
+    out.outward = {tangent.y / tangent_length, -tangent.x / tangent_length};
+  return true;
+}
+
+// Gauss-Legendre nodes t and weights w (summing to the length of the parts)
+// on the parts of [0, 1] where overlap(t) > 0; overlap(t, slope) returns the
+// overlap and sets its derivative in t. The overlap of one segment with a
+// smooth outline is close to a parabola in t: it is sampled at t = 0, 1/2
+// and 1, the parabola's roots in [0, 1] are refined by Newton's method on
+// overlap itself, to convergence (so that the ends, and the forces, vary
+// smoothly with the positions), and each part gets 3 nodes (exact for a
+// traction polynomial of degree 5 in t). A part narrower than the parabola
+// shows is not seen: in practice an overlap below 0.004 d (61-particle
+// disks). Nothing where both ends lie farther out than `reject` (the
+// caller's bound on how much the middle of a segment can overlap beyond its
+// ends). Returns the number of nodes (at most OUTLINE_MAX_NODES).
+constexpr int OUTLINE_MAX_NODES = 6;
+
+template <class Overlap>
+int penetrating_nodes(Overlap &&overlap, double reject, double t[], double w[])
+{
+  double slope;
+  const double start = overlap(0.0, slope), finish = overlap(1.0, slope);
+  if (std::max(start, finish) < -reject) return 0;
+  const double middle = overlap(0.5, slope);
+  // the parabola through the samples, q(t) = start + b t + c t^2
+  const double c = 2.0 * (start + finish - 2.0 * middle), b = finish - start - c;
+  if (std::max({start, middle, finish}) <= 0.0) {
+    // its top may still rise above 0 between the samples
+    if (c >= 0.0) return 0;
+    const double top_t = -0.5 * b / c;
+    if (top_t <= 0.0 || top_t >= 1.0 || start + b * top_t + c * top_t * top_t <= 0.0) return 0;
+  }
+  double roots[2];
+  int nroots = 0;
+  if (std::fabs(c) < 1.0e-12 * (std::fabs(b) + std::fabs(start) + 1e-300)) {
+    if (b != 0.0) roots[nroots++] = -start / b;
+  } else {
+    const double discriminant = b * b - 4.0 * c * start;
+    if (discriminant > 0.0) {
+      const double root = std::sqrt(discriminant);
+      roots[0] = std::min((-b - root) / (2.0 * c), (-b + root) / (2.0 * c));
+      roots[1] = std::max((-b - root) / (2.0 * c), (-b + root) / (2.0 * c));
+      nroots = 2;
+    }
+  }
+  // the ends of the parts: 0, 1 and the refined roots in between
+  double ends[4];
+  int nends = 0;
+  ends[nends++] = 0.0;
+  for (int k = 0; k < nroots; k++) {
+    if (roots[k] <= 0.0 || roots[k] >= 1.0) continue;
+    double root = roots[k];
+    for (int step = 0; step < 8; step++) {
+      const double value = overlap(root, slope);
+      if (slope == 0.0) break;
+      const double next = std::min(std::max(root - value / slope, 0.0), 1.0);
+      const double change = std::fabs(next - root);
+      root = next;
+      if (change < 1.0e-11) break;    // quadratic convergence: the root is at round-off
+    }
+    ends[nends++] = root;
+  }
+  ends[nends++] = 1.0;
+  constexpr double GAUSS_OFFSET = 0.3872983346207417;    // sqrt(3/5) / 2
+  int count = 0;
+  for (int k = 0; k + 1 < nends && count < OUTLINE_MAX_NODES; k++) {
+    const double a = ends[k], z = ends[k + 1];
+    if (z <= a) continue;
+    const double centre = 0.5 * (a + z), length = z - a;
+    // a part overlaps where the parabola is positive in it
+    if (start + b * centre + c * centre * centre <= 0.0) continue;
+    t[count] = centre - GAUSS_OFFSET * length;
+    t[count + 1] = centre;
+    t[count + 2] = centre + GAUSS_OFFSET * length;
+    w[count] = w[count + 2] = length * (5.0 / 18.0);
+    w[count + 1] = length * (8.0 / 18.0);
+    count += 3;
+  }
+  return count;
 }
 
 }    // namespace SPHGRAN
