@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 # The contact's share of the step on the dense packing of bench/throughput
 # (392 disks x 61 particles, every disk pressing on six others): in.packing
-# with each contact law (colour-rim2: the colour law with rim_points 2) and in.packing-free (SPH alone), interleaved, REPEATS
+# with each contact law (colour-rim2: the colour law with rim_points 2;
+# outline: the outline law) and in.packing-free (SPH alone), interleaved, REPEATS
 # runs of STEPS steps each on 1 rank; prints the median loop and Modify
 # times (fix sphgran/integrate, plus fix sphgran/contact where present) and
-# the contact's share, (Modify - Modify free) / loop.
+# the contact's share, (Modify - Modify free) / loop, and the loop time over
+# that of SPH alone (the outline law needs no colour sums in the pair style,
+# which the share does not see).
 #   bench/contact_share.sh LMP [REPEATS] [STEPS]
 set -euo pipefail
 lmp=$(realpath "$1")
 repeats=${2:-3}
 steps=${3:-200}
 cd "$(dirname "$0")/throughput"
-laws=(colour colour-rim2 central average free)
+laws=(colour colour-rim2 outline central average free)
 declare -A loops modifies
 for ((r = 0; r < repeats; r++)); do
   for law in "${laws[@]}"; do
@@ -28,10 +31,12 @@ for ((r = 0; r < repeats; r++)); do
 done
 median() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 free_modify=$(median "${modifies[free]}")
-printf '%-8s %10s %10s %8s   (medians of %d runs of %d steps, 1 rank)\n' law loop_s modify_s share "$repeats" "$steps"
+free_loop=$(median "${loops[free]}")
+printf '%-12s %10s %10s %8s %10s   (medians of %d runs of %d steps, 1 rank)\n' law loop_s modify_s share loop/free "$repeats" "$steps"
 for law in "${laws[@]}"; do
   loop=$(median "${loops[$law]}")
   modify=$(median "${modifies[$law]}")
   share=$(awk -v m="$modify" -v f="$free_modify" -v l="$loop" 'BEGIN {printf "%.1f%%", 100 * (m - f) / l}')
-  printf '%-8s %10s %10s %8s\n' "$law" "$loop" "$modify" "$share"
+  ratio=$(awk -v l="$loop" -v f="$free_loop" 'BEGIN {printf "%.3f", l / f}')
+  printf '%-12s %10s %10s %8s %10s\n' "$law" "$loop" "$modify" "$share" "$ratio"
 done

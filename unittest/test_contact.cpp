@@ -244,7 +244,7 @@ TEST(Collision, CentralNormalExertsNoCoupleAndDissipates)
 // colour field is smooth along its outline, so the rims do not gear: the
 // disks leave with a fraction of the spin that the central law gives them.
 // Not yet the frictionless ideal: the spin (0.11-0.37 m/s at 1 m/s) and the
-// deflection (0.87-2.1 of ideal) are recorded, with their causes, in
+// deflection (0.80-1.96 of ideal) are recorded, with their causes, in
 // doc/fix_sphgran_contact.rst.
 TEST(Collision, ColourLawExertsNoCoupleAndDoesNotGear)
 {
@@ -619,30 +619,32 @@ TEST(Collision, OneRankAndTwoRanksAgree)
 TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
 {
   const double ratio = 1.4, dp = ring_spacing(37, RADIUS);
-  for (double turn : {0.0, 10.0}) {
-    for (double gap : {0.05, -0.05}) {
-      Lammps lmp;
-      lmp.cmds({"units si", "dimension 2", "boundary f f p", "atom_style sphgran",
-                "region box block -0.03 0.03 -0.03 0.03 -1e-3 1e-3", "create_box 2 box",
-                "molecule disk " + source_dir() + "/examples/disks/disk37.mol",
-                "molecule large " + source_dir() + "/examples/disks/disk37-large.mol",
-                "create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
-                "create_atoms 0 single " + std::to_string(RADIUS * (1 + ratio) + gap * dp) +
-                    " 0 0 mol large 2 rotate 0 0 0 1",
-                "group b molecule 2", "pair_style sphgran/elastic",
-                "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
-                    std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
-                "pair_coeff 2 2 " + source_dir() + "/potentials/lead.sphgran h " +
-                    std::to_string(1.5 * ratio * dp) + " dp " + std::to_string(ratio * dp),
-                "neighbor " + std::to_string(0.3 * dp) + " bin", "fix int all sphgran/integrate",
-                "fix contact all sphgran/contact", "run 0"});
-      const double fx = lmp.equal("fcm(b,x)");
-      if (gap > 0.0)
-        EXPECT_EQ(fx, 0.0) << "turn " << turn;
-      else
-        EXPECT_GT(fx, 0.0) << "turn " << turn;
+  for (const std::string options : {"", "normal outline"})
+    for (double turn : {0.0, 10.0}) {
+      for (double gap : {0.05, -0.05}) {
+        Lammps lmp;
+        lmp.cmds(
+            {"units si", "dimension 2", "boundary f f p", "atom_style sphgran",
+             "region box block -0.03 0.03 -0.03 0.03 -1e-3 1e-3", "create_box 2 box",
+             "molecule disk " + source_dir() + "/examples/disks/disk37.mol",
+             "molecule large " + source_dir() + "/examples/disks/disk37-large.mol",
+             "create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
+             "create_atoms 0 single " + std::to_string(RADIUS * (1 + ratio) + gap * dp) +
+                 " 0 0 mol large 2 rotate 0 0 0 1",
+             "group b molecule 2", "pair_style sphgran/elastic",
+             "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
+                 std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
+             "pair_coeff 2 2 " + source_dir() + "/potentials/lead.sphgran h " +
+                 std::to_string(1.5 * ratio * dp) + " dp " + std::to_string(ratio * dp),
+             "neighbor " + std::to_string(0.3 * dp) + " bin", "fix int all sphgran/integrate",
+             "fix contact all sphgran/contact " + options, "run 0"});
+        const double fx = lmp.equal("fcm(b,x)");
+        if (gap > 0.0)
+          EXPECT_EQ(fx, 0.0) << "turn " << turn << " " << options;
+        else
+          EXPECT_GT(fx, 0.0) << "turn " << turn << " " << options;
+      }
     }
-  }
 }
 
 // Disks created on top of each other get a WARNING at their first run;

@@ -138,6 +138,12 @@ TEST(BadInput, ContactWallAndCyclic)
                "rim_points refines the colour law only");
   expect_error(scene, "fix c all sphgran/contact normal radial",
                "normal must be 'colour'.*'outline'.*'average' \\(Eq. 41\\) or 'central'");
+  // 7-particle disks have no rim segments: the outline law would have gaps
+  auto hexagons = disk_scene(7, "");
+  hexagons.insert(hexagons.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                                   "fix int all sphgran/integrate",
+                                   "fix c all sphgran/contact normal outline"});
+  expect_error(hexagons, "run 0", "normal outline found 6 rim particles without two rim neighbours");
   expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
   expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
   expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");

@@ -47,11 +47,11 @@ void sort_by_disk(std::vector<int> &pairs, int first, const tagint *molecule)
 /* ---------------------------------------------------------------------- */
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * MathConst::DEG2RAD)), interior(1),
-    law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr), list(nullptr),
-    stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr), comm_mode(0),
-    contacts_step(-1), foreign_pairs_stale(1), rim_points(0), rim_reach(0.0), largest_spacing(0.0),
-    energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
+    Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * MathConst::DEG2RAD)),
+    interior(1), law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr),
+    list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr),
+    comm_mode(0), contacts_step(-1), foreign_pairs_stale(1), rim_points(0), rim_reach(0.0),
+    largest_spacing(0.0), energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -181,7 +181,8 @@ void FixSPHGranContact::init()
       cut = std::max(cut, d);
     }
   largest_spacing = 0.0;
-  for (int a = 1; a < ntp1; a++) largest_spacing = std::max(largest_spacing, pair->particle_spacing(a));
+  for (int a = 1; a < ntp1; a++)
+    largest_spacing = std::max(largest_spacing, pair->particle_spacing(a));
   rim_reach = 1.5 * largest_spacing;
   // the rim points' carriers are up to one rim spacing beyond the particles';
   // the outline law's chains two rim spacings beyond the nearest rim particle
@@ -197,9 +198,10 @@ void FixSPHGranContact::init()
   // style's half list from (with a zero cutoff in this version: an empty
   // list); an occasional list, built at each reneighbouring, is never one
   const bool own_build = rim_points > 0 || law == OUTLINE;
-  auto req = neighbor->add_request(this, (law == COLOUR || law == OUTLINE ? NeighConst::REQ_FULL
-                                                        : NeighConst::REQ_NEWTON_OFF) |
-                                       (own_build ? NeighConst::REQ_OCCASIONAL : 0));
+  auto req = neighbor->add_request(
+      this,
+      (law == COLOUR || law == OUTLINE ? NeighConst::REQ_FULL : NeighConst::REQ_NEWTON_OFF) |
+          (own_build ? NeighConst::REQ_OCCASIONAL : 0));
   req->set_cutoff(own_build ? cut + neighbor->skin : cut);
   detect_now = 1;
   foreign_pairs_stale = 1;
@@ -826,9 +828,11 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
    the outline law's chains for the owned segment a -> b: per foreign disk
    whose nearest rim particle may come within touching distance of the
    segment before the next build, its rim particles up to 2.5 rim spacings
-   farther, on the same side of that disk (normals within 90 degrees of the
-   nearest's), in the order of its outline (along its counter-clockwise
-   tangent); appended to segment_j
+   farther whose normals turn less than 150 degrees from the nearest's (the
+   whole rim of a 7-particle disk but the far particle), in the order of its
+   outline (counter-clockwise: by the angle through which the normal turns
+   from the nearest's, which on a convex outline grows along it); appended
+   to segment_j
 ------------------------------------------------------------------------- */
 
 void FixSPHGranContact::outline_chains(int a, int b)
@@ -836,7 +840,8 @@ void FixSPHGranContact::outline_chains(int a, int b)
   double **x = atom->x;
   const tagint *molecule = atom->molecule;
   const double mid_x = 0.5 * (x[a][0] + x[b][0]), mid_y = 0.5 * (x[a][1] + x[b][1]);
-  const double touch = 0.5 * rim_reach + largest_spacing + 2.0 * neighbor->skin;
+  // (each of the two particles moves at most skin / 2 before the next build)
+  const double touch = 0.5 * rim_reach + largest_spacing + neighbor->skin;
   const double reach = touch + 2.5 * rim_reach;
   struct Near {
     int j;
@@ -864,11 +869,20 @@ void FixSPHGranContact::outline_chains(int a, int b)
       std::vector<Near> chain;
       for (size_t k = run; k < end; k++) {
         const int j = near[k].j;
-        if (nx * rim_normal[j][1] + ny * rim_normal[j][2] <= 0.0) continue;
+        const double cosine = nx * rim_normal[j][1] + ny * rim_normal[j][2];
+        const double sine = nx * rim_normal[j][2] - ny * rim_normal[j][1];
+        if (cosine < -0.866) continue;
         chain.push_back(near[k]);
-        chain.back().along = -(x[j][0] - x[nearest][0]) * ny + (x[j][1] - x[nearest][1]) * nx;
+        chain.back().along = std::atan2(sine, cosine);
       }
-      std::sort(chain.begin(), chain.end(), [](const Near &p, const Near &q) { return p.along < q.along; });
+      std::sort(chain.begin(), chain.end(), [](const Near &p, const Near &q) {
+        return p.along < q.along;
+      });
+      if ((int) chain.size() > MAX_CHAIN)
+        error->one(FLERR,
+                   "Fix sphgran/contact: a rim segment of disk {} meets {} rim particles of disk "
+                   "{} (at most {}): the outline law needs disks of similar particle spacings",
+                   molecule[a], chain.size(), near[run].disk, (int) MAX_CHAIN);
       for (const Near &link : chain) segment_j.push_back(link.j);
     }
     run = end;
@@ -889,6 +903,18 @@ void FixSPHGranContact::post_force_outline()
     for (int i = 0; i < atom->nlocal; i++)
       for (int c = 0; c < NBOUNDARY; c++) boundary[i][c] = rim_normal[i][c];
     build_rim_segments();
+    // a rim particle without a segment would leave a gap in the outline
+    // that another disk passes through unopposed
+    bigint local_gaps = 0, gaps = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if (rim_normal[i][0] != 0.0 && energy_share[i] != 0.0) local_gaps++;
+    MPI_Allreduce(&local_gaps, &gaps, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (gaps > 0)
+      error->all(FLERR,
+                 "Fix sphgran/contact: normal outline found {} rim particles without two rim "
+                 "neighbours within 1.5 d0 on each side (normals within 90 degrees) at step {}: "
+                 "disks of 7 particles have too few, or a disk came apart; use normal colour",
+                 gaps, update->ntimestep);
   }
   foreign_pairs_stale = 0;
   double nboundary = 0.0;
@@ -931,18 +957,20 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
     // Eq. 43's W_ij V_j for one partner at the touching distance, as in the colour law
     const double touching_weight = pa.volume * pair->kernel(pa.type, pa.type).value(d_a);
     Vec2 curve_a[4];
-    for (int m = 0; m < 4; m++) curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
+    for (int m = 0; m < 4; m++)
+      curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
     for (int run = segment_first[s]; run < segment_first[s + 1];) {
       const tagint disk = pair->particle(segment_j[run]).molecule;
       int end = run;
       while (end < segment_first[s + 1] && pair->particle(segment_j[end]).molecule == disk) end++;
       const int *chain = &segment_j[run];
-      const int length = std::min(end - run, (int) MAX_CHAIN);
+      const int length = end - run;    // at most MAX_CHAIN (outline_chains)
       run = end;
       if (length < 4) continue;
       const double touching = 0.5 * (d_a + pair->particle_spacing(pair->particle(chain[0]).type));
       Vec2 chain_x[MAX_CHAIN];
-      for (int k = 0; k < length; k++) chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
+      for (int k = 0; k < length; k++)
+        chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
       // a cheap estimate first: the height of a and b over the tangent line
       // of the nearest chain particle (its normal of the last build); the
       // curve departs from that line by less than 0.1 d within half a spacing
@@ -951,7 +979,8 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         const double *normal = rim_normal[chain[nearest]];
         return (p.x - chain_x[nearest].x) * normal[1] + (p.y - chain_x[nearest].y) * normal[2];
       };
-      if (std::min(height_of(curve_a[1]), height_of(curve_a[2])) > touching + (RIM_SKIP + 0.1) * d_a)
+      if (std::min(height_of(curve_a[1]), height_of(curve_a[2])) >
+          touching + (RIM_SKIP + 0.1) * d_a)
         continue;
       // the overlap of the point at t with the chain's curve, and the node's geometry
       int hint = -1;
@@ -969,7 +998,10 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       Node scratch;
       double t[OUTLINE_MAX_NODES], w[OUTLINE_MAX_NODES];
       const int nnodes = penetrating_nodes(
-          [&](double tn, double &slope) { return overlap_at(tn, scratch, slope); }, RIM_SKIP * d_a, t, w);
+          [&](double tn, double &slope) {
+            return overlap_at(tn, scratch, slope);
+          },
+          RIM_SKIP * d_a, t, w);
       double total_x = 0.0, total_y = 0.0, where_x = 0.0, where_y = 0.0, weight = 0.0;
       for (int n = 0; n < nnodes; n++) {
         Node node;
@@ -1015,7 +1047,8 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       if (weight <= 0.0) continue;
       ncontacts += 1.0;
       // force on the other disk from this segment's
-      contacts.push_back({pa.molecule, disk, -total_x, -total_y, where_x / weight, where_y / weight});
+      contacts.push_back(
+          {pa.molecule, disk, -total_x, -total_y, where_x / weight, where_y / weight});
     }
   }
   comm->reverse_comm(this);

@@ -142,8 +142,9 @@ void FixSPHGranWall::init()
   }
   if (contact && (contact->points_per_segment() > 0 || contact->outline_law()) && !mirror &&
       contact_index > wall_index)
-    error->all(FLERR, "Fix sphgran/wall {} uses the rim segments of fix sphgran/contact {}: define "
-                      "the contact fix before the wall fix",
+    error->all(FLERR,
+               "Fix sphgran/wall {} uses the rim segments of fix sphgran/contact {}: define "
+               "the contact fix before the wall fix",
                id, contact->id);
 }
 
@@ -335,7 +336,9 @@ void FixSPHGranWall::segment_pushes()
       if (!active[k]) continue;
       const int axis = k / 2;
       const double sign = inward_sign(k);
-      auto height = [&](const Vec2 &p) { return ((axis == 0 ? p.x : p.y) - position[k]) * sign; };
+      auto height = [&](const Vec2 &p) {
+        return ((axis == 0 ? p.x : p.y) - position[k]) * sign;
+      };
       double t[OUTLINE_MAX_NODES], w[OUTLINE_MAX_NODES];
       int nnodes = 0;
       if (outline) {

@@ -329,8 +329,10 @@ inline bool nearest_on_chain(const Vec2 &p, const Vec2 *chain, int length, Chain
   int first = out.first;
   if (first < 0) {
     const int nearest = nearest_chain_particle(p, chain, length);
-    const Vec2 &ahead = chain[std::min(nearest + 1, length - 1)], &behind = chain[std::max(nearest - 1, 0)];
-    const double side = (p.x - chain[nearest].x) * (ahead.x - behind.x) + (p.y - chain[nearest].y) * (ahead.y - behind.y);
+    const Vec2 &ahead = chain[std::min(nearest + 1, length - 1)],
+               &behind = chain[std::max(nearest - 1, 0)];
+    const double side = (p.x - chain[nearest].x) * (ahead.x - behind.x) +
+        (p.y - chain[nearest].y) * (ahead.y - behind.y);
     first = side >= 0.0 ? nearest - 1 : nearest - 2;
   }
   double u = 0.0;
