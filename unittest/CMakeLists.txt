@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 
 # pure physics: no LAMMPS instance
 add_executable(test_physics test_physics.cpp)
-target_include_directories(test_physics PRIVATE ${SPHGRAN_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+# the physics headers take only lmptype.h (its _noalias) from LAMMPS
+target_include_directories(test_physics PRIVATE ${SPHGRAN_DIR} ${CMAKE_CURRENT_SOURCE_DIR} ${LAMMPS_SOURCE}/src)
 target_link_libraries(test_physics PRIVATE GTest::gtest_main Eigen3::Eigen)
 add_test(NAME physics COMMAND test_physics)
 

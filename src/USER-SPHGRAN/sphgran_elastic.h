@@ -1,4 +1,18 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the USER-SPHGRAN developers
    USER-SPHGRAN: SPH disks for granular packings (2D).
    The local pieces of elastic SPH in Tayeb, Mao & Zhang, IMECE2016-67553:
    the Jaumann stress rate (Eq. 5-6), Monaghan's artificial viscosity
@@ -7,6 +21,8 @@
 
 #ifndef LMP_SPHGRAN_ELASTIC_H
 #define LMP_SPHGRAN_ELASTIC_H
+
+#include "lmptype.h"    // _noalias
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -46,12 +62,12 @@ inline double artificial_viscosity(double v_dot_x, double r_squared, double h,
 }
 
 // Pi_ij for n pairs at once (the pair loop stages them column by column)
-inline void artificial_viscosity_pairs(int n, const double *__restrict v_dot_x,
-                                       const double *__restrict r_squared,
-                                       const double *__restrict h,
-                                       const double *__restrict mean_sound_speed,
-                                       const double *__restrict mean_density, double alpha,
-                                       double beta, double *__restrict viscosity)
+inline void artificial_viscosity_pairs(int n, const double *_noalias v_dot_x,
+                                       const double *_noalias r_squared,
+                                       const double *_noalias h,
+                                       const double *_noalias mean_sound_speed,
+                                       const double *_noalias mean_density, double alpha,
+                                       double beta, double *_noalias viscosity)
 {
   for (int p = 0; p < n; p++)
     viscosity[p] = artificial_viscosity(v_dot_x[p], r_squared[p], h[p], mean_sound_speed[p],

@@ -1,10 +1,26 @@
 /* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the USER-SPHGRAN developers
    USER-SPHGRAN: SPH disks for granular packings (2D).
    The 2D cubic spline kernel, Eq. 10 of Tayeb, Mao & Zhang, IMECE2016-67553.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_SPHGRAN_KERNEL_H
 #define LMP_SPHGRAN_KERNEL_H
+
+#include "lmptype.h"    // _noalias
 
 #include <cmath>
 
@@ -81,9 +97,9 @@ struct CubicSpline2D {
 // without branches or aliasing that the compiler vectorises, so that the
 // square roots and divisions of a particle's pairs run side by side instead
 // of stalling the accumulation that needs them.
-inline void evaluate_pairs(int n, const double *__restrict r_squared,
-                           const double *__restrict inv_h, const double *__restrict alpha_d,
-                           double *__restrict w, double *__restrict dw_over_r)
+inline void evaluate_pairs(int n, const double *_noalias r_squared,
+                           const double *_noalias inv_h, const double *_noalias alpha_d,
+                           double *_noalias w, double *_noalias dw_over_r)
 {
   for (int p = 0; p < n; p++)
     cubic_spline_2d(std::sqrt(r_squared[p]), inv_h[p], alpha_d[p], w[p], dw_over_r[p]);
