@@ -11,7 +11,7 @@ build=${SPHGRAN_BUILD:-$top/build}
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$top}
 
 packages=(cmake g++ make libopenmpi-dev openmpi-bin libeigen3-dev libgtest-dev ccache
-          python3 python3-numpy python3-matplotlib)
+          python3 python3-numpy python3-matplotlib clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

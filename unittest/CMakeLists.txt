@@ -64,6 +64,10 @@ add_test(NAME restart_chain
 add_test(NAME bench_smoke
          COMMAND bash ${CMAKE_SOURCE_DIR}/tools/smoke_bench.sh $<TARGET_FILE:lmp> ${CMAKE_CURRENT_BINARY_DIR}/smoke_bench)
 
+# the package's C++ in LAMMPS' style (skipped where clang-format is absent)
+add_test(NAME clang_format COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_format.sh ${LAMMPS_SOURCE})
+set_tests_properties(clang_format PROPERTIES SKIP_RETURN_CODE 77)
+
 # a hang (ranks that disagree on a collective, say) fails its test instead of
 # stalling the suite; the longest test takes about 20 s
 get_property(sphgran_tests DIRECTORY PROPERTY TESTS)

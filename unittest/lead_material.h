@@ -6,14 +6,14 @@
 
 inline SPHGRAN::Material lead_material()
 {
-  SPHGRAN::Material m;
-  m.rho0 = 11340.0;
-  m.c0 = 1190.0;
-  m.S = 1.8;
-  m.Gamma = 2.0;
-  m.G = 5.6e9;
-  m.E = 16e9;
-  return m;
+    SPHGRAN::Material m;
+    m.rho0  = 11340.0;
+    m.c0    = 1190.0;
+    m.S     = 1.8;
+    m.Gamma = 2.0;
+    m.G     = 5.6e9;
+    m.E     = 16e9;
+    return m;
 }
 
 #endif

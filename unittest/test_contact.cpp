@@ -21,118 +21,122 @@ constexpr double RADIUS = 3.026e-3;
 // per-atom column of a fix's per-atom array, by atom ID
 std::vector<double> fix_column(Lammps &lmp, const std::string &fix_id, int column)
 {
-  auto *fix = lmp.lmp->modify->get_fix_by_id(fix_id);
-  auto *atom = lmp.lmp->atom;
-  std::vector<double> local(atom->natoms, 0.0), all(atom->natoms, 0.0);
-  for (int i = 0; i < atom->nlocal; i++) local[atom->tag[i] - 1] = fix->array_atom[i][column];
-  MPI_Allreduce(local.data(), all.data(), (int) atom->natoms, MPI_DOUBLE, MPI_SUM, lmp.lmp->world);
-  return all;
+    auto *fix  = lmp.lmp->modify->get_fix_by_id(fix_id);
+    auto *atom = lmp.lmp->atom;
+    std::vector<double> local(atom->natoms, 0.0), all(atom->natoms, 0.0);
+    for (int i = 0; i < atom->nlocal; i++)
+        local[atom->tag[i] - 1] = fix->array_atom[i][column];
+    MPI_Allreduce(local.data(), all.data(), (int)atom->natoms, MPI_DOUBLE, MPI_SUM, lmp.lmp->world);
+    return all;
 }
 
 // two lead disks on the x axis moving towards each other at +-speed, the
 // second offset by `offset` in y; their outlines are 0.4 mm apart
 std::vector<std::string> two_disks(double speed, double offset, int particles = 61,
                                    const std::string &contact_options = "",
-                                   const std::string &pair_options = "")
+                                   const std::string &pair_options    = "")
 {
-  auto scene = disk_scene(particles, pair_options);
-  const double half = RADIUS + 0.2e-3;
-  scene.insert(scene.end(),
-               {"create_atoms 0 single -" + std::to_string(half) + " 0 0 mol disk 1 rotate 0 0 0 1",
-                "create_atoms 0 single " + std::to_string(half) + " " + std::to_string(offset) +
-                    " 0 mol disk 2 rotate 0 0 0 1",
-                "fix int all sphgran/integrate",
-                "fix contact all sphgran/contact " + contact_options, "group a molecule 1",
-                "group b molecule 2", "velocity a set " + std::to_string(speed) + " 0 NULL",
-                "velocity b set -" + std::to_string(speed) + " 0 NULL"});
-  return scene;
+    auto scene        = disk_scene(particles, pair_options);
+    const double half = RADIUS + 0.2e-3;
+    scene.insert(
+        scene.end(),
+        {"create_atoms 0 single -" + std::to_string(half) + " 0 0 mol disk 1 rotate 0 0 0 1",
+         "create_atoms 0 single " + std::to_string(half) + " " + std::to_string(offset) +
+             " 0 mol disk 2 rotate 0 0 0 1",
+         "fix int all sphgran/integrate", "fix contact all sphgran/contact " + contact_options,
+         "group a molecule 1", "group b molecule 2",
+         "velocity a set " + std::to_string(speed) + " 0 NULL",
+         "velocity b set -" + std::to_string(speed) + " 0 NULL"});
+    return scene;
 }
 
 struct Motion {
-  double px, py, lz, vax, vbx;
+    double px, py, lz, vax, vbx;
 };
 
 Motion motion(Lammps &lmp)
 {
-  const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
-  const auto vx = lmp.gather(Lammps::VX), vy = lmp.gather(Lammps::VY);
-  const auto m = lmp.gather(Lammps::MASS);
-  Motion s{0, 0, 0, 0, 0};
-  for (size_t i = 0; i < x.size(); i++) {
-    s.px += m[i] * vx[i];
-    s.py += m[i] * vy[i];
-    s.lz += m[i] * (x[i] * vy[i] - y[i] * vx[i]);
-  }
-  s.vax = lmp.equal("vcm(a,x)");
-  s.vbx = lmp.equal("vcm(b,x)");
-  return s;
+    const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+    const auto vx = lmp.gather(Lammps::VX), vy = lmp.gather(Lammps::VY);
+    const auto m = lmp.gather(Lammps::MASS);
+    Motion s{0, 0, 0, 0, 0};
+    for (size_t i = 0; i < x.size(); i++) {
+        s.px += m[i] * vx[i];
+        s.py += m[i] * vy[i];
+        s.lz += m[i] * (x[i] * vy[i] - y[i] * vx[i]);
+    }
+    s.vax = lmp.equal("vcm(a,x)");
+    s.vbx = lmp.equal("vcm(b,x)");
+    return s;
 }
 
 // the smallest distance between particles of different disks, over d0
 double closest_approach(Lammps &lmp, double d0)
 {
-  const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
-  const size_t half = x.size() / 2;    // atoms 1..N are disk 1, N+1..2N disk 2
-  double closest = 1e30;
-  for (size_t i = 0; i < half; i++)
-    for (size_t j = half; j < x.size(); j++)
-      closest = std::min(closest, std::hypot(x[i] - x[j], y[i] - y[j]));
-  return closest / d0;
+    const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+    const size_t half = x.size() / 2; // atoms 1..N are disk 1, N+1..2N disk 2
+    double closest    = 1e30;
+    for (size_t i = 0; i < half; i++)
+        for (size_t j = half; j < x.size(); j++)
+            closest = std::min(closest, std::hypot(x[i] - x[j], y[i] - y[j]));
+    return closest / d0;
 }
 
-}    // namespace
+} // namespace
 
 // Eq. 37-39 on a resting disk: exactly the outer ring is boundary, with
 // normals within a few degrees of radial.
 TEST(Boundary, OuterRingOfARestingDisk)
 {
-  for (int particles : {19, 37, 61, 91}) {
-    Lammps lmp;
-    lmp.cmds(disk_scene(particles, ""));
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact", "run 0"});
-    const auto flag = fix_column(lmp, "contact", 0);
-    const auto nx = fix_column(lmp, "contact", 1), ny = fix_column(lmp, "contact", 2);
-    const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
-    const int rings = outer_ring(particles);
-    const int first_outer = 1 + 3 * (rings - 1) * rings;    // index of the outer ring's first particle
-    double worst_angle = 0.0;
-    for (int i = 0; i < particles; i++) {
-      EXPECT_EQ(flag[i], i >= first_outer ? 1.0 : 0.0) << particles << " particles, atom " << i + 1;
-      if (i < first_outer) continue;
-      const double radial = std::atan2(y[i], x[i]), normal = std::atan2(ny[i], nx[i]);
-      double difference = std::fabs(std::remainder(normal - radial, 2.0 * M_PI));
-      worst_angle = std::max(worst_angle, difference * 180.0 / M_PI);
+    for (int particles : {19, 37, 61, 91}) {
+        Lammps lmp;
+        lmp.cmds(disk_scene(particles, ""));
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "fix contact all sphgran/contact", "run 0"});
+        const auto flag = fix_column(lmp, "contact", 0);
+        const auto nx = fix_column(lmp, "contact", 1), ny = fix_column(lmp, "contact", 2);
+        const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+        const int rings = outer_ring(particles);
+        const int first_outer =
+            1 + 3 * (rings - 1) * rings; // index of the outer ring's first particle
+        double worst_angle = 0.0;
+        for (int i = 0; i < particles; i++) {
+            EXPECT_EQ(flag[i], i >= first_outer ? 1.0 : 0.0)
+                << particles << " particles, atom " << i + 1;
+            if (i < first_outer) continue;
+            const double radial = std::atan2(y[i], x[i]), normal = std::atan2(ny[i], nx[i]);
+            double difference = std::fabs(std::remainder(normal - radial, 2.0 * M_PI));
+            worst_angle       = std::max(worst_angle, difference * 180.0 / M_PI);
+        }
+        EXPECT_LT(worst_angle, 5.0) << particles << " particles";
     }
-    EXPECT_LT(worst_angle, 5.0) << particles << " particles";
-  }
 }
 
 // Head-on: linear momentum exact, the disks bounce without interpenetrating.
 TEST(Collision, HeadOnConservesMomentumAndBounces)
 {
-  Lammps lmp;
-  lmp.cmds(two_disks(1.0, 0.0));
-  lmp.cmd("run 0");
-  const Motion before = motion(lmp);
-  double closest = 1e30;
-  for (int k = 0; k < 30; k++) {
-    lmp.cmd("run 100 pre no post no");
-    closest = std::min(closest, closest_approach(lmp, ring_spacing(61, RADIUS)));
-  }
-  const Motion after = motion(lmp);
-  const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
-  EXPECT_NEAR(after.px, before.px, 1e-12 * scale);
-  EXPECT_NEAR(after.py, before.py, 1e-12 * scale);
-  EXPECT_LT(after.vax, 0.0);    // rebounded
-  EXPECT_GT(after.vbx, 0.0);
-  const double restitution = (after.vbx - after.vax) / (before.vax - before.vbx);
-  EXPECT_GT(restitution, 0.5);
-  EXPECT_LE(restitution, 1.0);
-  // no particle of one disk comes closer than half a particle diameter to one of the other
-  EXPECT_GT(closest, 0.5);
-  ::testing::Test::RecordProperty("restitution_1mps", as_text(restitution));
-  ::testing::Test::RecordProperty("closest_approach_over_d0", as_text(closest));
+    Lammps lmp;
+    lmp.cmds(two_disks(1.0, 0.0));
+    lmp.cmd("run 0");
+    const Motion before = motion(lmp);
+    double closest      = 1e30;
+    for (int k = 0; k < 30; k++) {
+        lmp.cmd("run 100 pre no post no");
+        closest = std::min(closest, closest_approach(lmp, ring_spacing(61, RADIUS)));
+    }
+    const Motion after = motion(lmp);
+    const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
+    EXPECT_NEAR(after.px, before.px, 1e-12 * scale);
+    EXPECT_NEAR(after.py, before.py, 1e-12 * scale);
+    EXPECT_LT(after.vax, 0.0); // rebounded
+    EXPECT_GT(after.vbx, 0.0);
+    const double restitution = (after.vbx - after.vax) / (before.vax - before.vbx);
+    EXPECT_GT(restitution, 0.5);
+    EXPECT_LE(restitution, 1.0);
+    // no particle of one disk comes closer than half a particle diameter to one of the other
+    EXPECT_GT(closest, 0.5);
+    ::testing::Test::RecordProperty("restitution_1mps", as_text(restitution));
+    ::testing::Test::RecordProperty("closest_approach_over_d0", as_text(closest));
 }
 
 namespace {
@@ -140,61 +144,63 @@ namespace {
 // frictionless equal circles at +-1 m/s, offset 0.4 R: the normal relative
 // velocity reverses with restitution e, the tangential one is kept
 struct Oblique {
-  double restitution, deflection_over_ideal, energy_change, angular_momentum_change,
-      contact_angular_impulse, rim_speed;
+    double restitution, deflection_over_ideal, energy_change, angular_momentum_change,
+        contact_angular_impulse, rim_speed;
 };
 
 Oblique oblique_collision(int particles, const std::string &normal, double offset_over_r = 0.4,
                           const std::string &pair_options = "")
 {
-  Lammps lmp;
-  lmp.cmds(two_disks(1.0, offset_over_r * RADIUS, particles, "normal " + normal, pair_options));
-  lmp.cmds({"timestep 5e-8", "compute ke all ke", "compute e all property/atom esph",
-            "variable me atom mass*c_e", "compute ie all reduce sum v_me",
-            "variable etot equal c_ke+c_ie",
-            "fix couple all ave/time 1 1 1 f_contact[4] ave running",
-            "thermo_style custom step v_etot f_couple", "run 0"});
-  const Motion before = motion(lmp);
-  const double energy_before = lmp.equal("v_etot");
-  const int steps = 12000;
-  lmp.cmd("run " + std::to_string(steps));
-  const Motion after = motion(lmp);
-  const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
-  EXPECT_NEAR(after.px, before.px, 1e-12 * scale) << particles << " " << normal;
-  EXPECT_NEAR(after.py, before.py, 1e-12 * scale) << particles << " " << normal;
-  EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0) << particles << " " << normal;    // apart again
+    Lammps lmp;
+    lmp.cmds(two_disks(1.0, offset_over_r * RADIUS, particles, "normal " + normal, pair_options));
+    lmp.cmds({"timestep 5e-8", "compute ke all ke", "compute e all property/atom esph",
+              "variable me atom mass*c_e", "compute ie all reduce sum v_me",
+              "variable etot equal c_ke+c_ie",
+              "fix couple all ave/time 1 1 1 f_contact[4] ave running",
+              "thermo_style custom step v_etot f_couple", "run 0"});
+    const Motion before        = motion(lmp);
+    const double energy_before = lmp.equal("v_etot");
+    const int steps            = 12000;
+    lmp.cmd("run " + std::to_string(steps));
+    const Motion after = motion(lmp);
+    const double scale = 2.0 * lmp.equal("mass(a)") * 1.0;
+    EXPECT_NEAR(after.px, before.px, 1e-12 * scale) << particles << " " << normal;
+    EXPECT_NEAR(after.py, before.py, 1e-12 * scale) << particles << " " << normal;
+    EXPECT_EQ(lmp.equal("f_contact[1]"), 0.0) << particles << " " << normal; // apart again
 
-  // the line of centres when the outlines touch (the disks approach along
-  // x at a constant offset; their centres start farther apart than 2 R)
-  const double angle = std::asin(0.5 * offset_over_r);
-  const double normal_speed = 2.0 * std::cos(angle);
-  const double relative_x = after.vbx - after.vax;
-  Oblique o;
-  o.restitution =
-      (relative_x + 2.0 * std::sin(angle) * std::sin(angle)) / (normal_speed * std::cos(angle));
-  const double ideal_vay = -0.5 * (1.0 + o.restitution) * normal_speed * std::sin(angle);
-  o.deflection_over_ideal = lmp.equal("vcm(a,y)") / ideal_vay;
-  o.energy_change = lmp.equal("v_etot") / energy_before - 1.0;
-  o.angular_momentum_change = (after.lz - before.lz) / before.lz;
-  // the running mean has steps + 1 samples, the one of run 0 being 0
-  o.contact_angular_impulse = lmp.equal("f_couple") * (steps + 1) * 5e-8 / before.lz;
-  // R omega of each disk about its centre of mass after the collision
-  o.rim_speed = RADIUS * std::max(std::fabs(lmp.equal("angmom(a,z)") / lmp.equal("inertia(a,zz)")),
-                                  std::fabs(lmp.equal("angmom(b,z)") / lmp.equal("inertia(b,zz)")));
-  const std::string tag = normal + pair_options + "_" + std::to_string(particles) + "_offset_" +
-      std::to_string((int) std::lround(10 * offset_over_r));
-  ::testing::Test::RecordProperty("deflection_over_ideal_" + tag, as_text(o.deflection_over_ideal));
-  ::testing::Test::RecordProperty("restitution_" + tag, as_text(o.restitution));
-  ::testing::Test::RecordProperty("energy_relative_change_" + tag, as_text(o.energy_change));
-  ::testing::Test::RecordProperty("angular_momentum_relative_change_" + tag,
-                                  as_text(o.angular_momentum_change));
-  ::testing::Test::RecordProperty("contact_angular_impulse_over_L_" + tag,
-                                  as_text(o.contact_angular_impulse));
-  ::testing::Test::RecordProperty("rim_speed_" + tag, as_text(o.rim_speed));
-  return o;
+    // the line of centres when the outlines touch (the disks approach along
+    // x at a constant offset; their centres start farther apart than 2 R)
+    const double angle        = std::asin(0.5 * offset_over_r);
+    const double normal_speed = 2.0 * std::cos(angle);
+    const double relative_x   = after.vbx - after.vax;
+    Oblique o;
+    o.restitution =
+        (relative_x + 2.0 * std::sin(angle) * std::sin(angle)) / (normal_speed * std::cos(angle));
+    const double ideal_vay    = -0.5 * (1.0 + o.restitution) * normal_speed * std::sin(angle);
+    o.deflection_over_ideal   = lmp.equal("vcm(a,y)") / ideal_vay;
+    o.energy_change           = lmp.equal("v_etot") / energy_before - 1.0;
+    o.angular_momentum_change = (after.lz - before.lz) / before.lz;
+    // the running mean has steps + 1 samples, the one of run 0 being 0
+    o.contact_angular_impulse = lmp.equal("f_couple") * (steps + 1) * 5e-8 / before.lz;
+    // R omega of each disk about its centre of mass after the collision
+    o.rim_speed =
+        RADIUS * std::max(std::fabs(lmp.equal("angmom(a,z)") / lmp.equal("inertia(a,zz)")),
+                          std::fabs(lmp.equal("angmom(b,z)") / lmp.equal("inertia(b,zz)")));
+    const std::string tag = normal + pair_options + "_" + std::to_string(particles) + "_offset_" +
+                            std::to_string((int)std::lround(10 * offset_over_r));
+    ::testing::Test::RecordProperty("deflection_over_ideal_" + tag,
+                                    as_text(o.deflection_over_ideal));
+    ::testing::Test::RecordProperty("restitution_" + tag, as_text(o.restitution));
+    ::testing::Test::RecordProperty("energy_relative_change_" + tag, as_text(o.energy_change));
+    ::testing::Test::RecordProperty("angular_momentum_relative_change_" + tag,
+                                    as_text(o.angular_momentum_change));
+    ::testing::Test::RecordProperty("contact_angular_impulse_over_L_" + tag,
+                                    as_text(o.contact_angular_impulse));
+    ::testing::Test::RecordProperty("rim_speed_" + tag, as_text(o.rim_speed));
+    return o;
 }
 
-}    // namespace
+} // namespace
 
 // Oblique, the paper's normal (Eq. 41): linear momentum exact at any
 // resolution. The pair forces act along the particles' normals at two
@@ -206,18 +212,18 @@ Oblique oblique_collision(int particles, const std::string &normal, double offse
 // doc/fix_sphgran_contact.rst.
 TEST(Collision, ObliqueConservesLinearMomentumAndDeflectsAtFineResolution)
 {
-  for (int particles : {61, 127}) {
-    const Oblique o = oblique_collision(particles, "average");
-    // the couple of the pair forces (f_contact[4]) is what changes the
-    // angular momentum; the rest, 2-3% of L, is the couples of the SPH
-    // stress of the disks
-    EXPECT_GT(std::fabs(o.contact_angular_impulse), 0.2) << particles;
-    EXPECT_NEAR(o.angular_momentum_change, o.contact_angular_impulse, 0.05) << particles;
-    if (particles == 127) {
-      EXPECT_LT(o.energy_change, 0.0);
-      EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.15);
+    for (int particles : {61, 127}) {
+        const Oblique o = oblique_collision(particles, "average");
+        // the couple of the pair forces (f_contact[4]) is what changes the
+        // angular momentum; the rest, 2-3% of L, is the couples of the SPH
+        // stress of the disks
+        EXPECT_GT(std::fabs(o.contact_angular_impulse), 0.2) << particles;
+        EXPECT_NEAR(o.angular_momentum_change, o.contact_angular_impulse, 0.05) << particles;
+        if (particles == 127) {
+            EXPECT_LT(o.energy_change, 0.0);
+            EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.15);
+        }
     }
-  }
 }
 
 // Oblique, normal central: every pair force lies on the line of its two
@@ -229,13 +235,13 @@ TEST(Collision, ObliqueConservesLinearMomentumAndDeflectsAtFineResolution)
 // corrected one the geared 127-particle disks rebound at 0.38, recorded).
 TEST(Collision, CentralNormalExertsNoCoupleAndDissipates)
 {
-  for (int particles : {61, 127}) {
-    const Oblique o = oblique_collision(particles, "central", 0.4, "momentum paper");
-    EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-12) << particles;
-    EXPECT_LT(o.energy_change, 0.0) << particles;
-    EXPECT_GT(o.restitution, 0.5) << particles;
-  }
-  oblique_collision(127, "central", 0.4, "momentum corrected");
+    for (int particles : {61, 127}) {
+        const Oblique o = oblique_collision(particles, "central", 0.4, "momentum paper");
+        EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-12) << particles;
+        EXPECT_LT(o.energy_change, 0.0) << particles;
+        EXPECT_GT(o.restitution, 0.5) << particles;
+    }
+    oblique_collision(127, "central", 0.4, "momentum corrected");
 }
 
 // Oblique, the colour law (the default): the pair forces are central (no
@@ -248,13 +254,13 @@ TEST(Collision, CentralNormalExertsNoCoupleAndDissipates)
 // doc/fix_sphgran_contact.rst.
 TEST(Collision, ColourLawExertsNoCoupleAndDoesNotGear)
 {
-  const double central_spin = oblique_collision(61, "central", 0.4).rim_speed;
-  for (double offset : {0.2, 0.4, 0.6}) {
-    const Oblique o = oblique_collision(61, "colour", offset);
-    EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << offset;
-    EXPECT_LT(o.energy_change, 0.0) << offset;
-    if (offset == 0.4) EXPECT_LT(o.rim_speed, 0.5 * central_spin);
-  }
+    const double central_spin = oblique_collision(61, "central", 0.4).rim_speed;
+    for (double offset : {0.2, 0.4, 0.6}) {
+        const Oblique o = oblique_collision(61, "colour", offset);
+        EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << offset;
+        EXPECT_LT(o.energy_change, 0.0) << offset;
+        if (offset == 0.4) EXPECT_LT(o.rim_speed, 0.5 * central_spin);
+    }
 }
 
 // Oblique, the colour law with rim points: the contact still exerts no
@@ -266,14 +272,15 @@ TEST(Collision, ColourLawExertsNoCoupleAndDoesNotGear)
 // angular momentum by 2% of L in either law (doc/fix_sphgran_contact.rst).
 TEST(Collision, RimPointsStopTheSpin)
 {
-  for (int particles : {61, 127})
-    for (double offset : {0.2, 0.4, 0.6}) {
-      const Oblique o = oblique_collision(particles, "colour rim_points 2", offset, "momentum paper");
-      EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
-      EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
-      EXPECT_GT(o.restitution, 0.8) << particles << " " << offset;
-      if (particles == 61) EXPECT_LT(o.rim_speed, 0.03) << offset;
-    }
+    for (int particles : {61, 127})
+        for (double offset : {0.2, 0.4, 0.6}) {
+            const Oblique o =
+                oblique_collision(particles, "colour rim_points 2", offset, "momentum paper");
+            EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
+            EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
+            EXPECT_GT(o.restitution, 0.8) << particles << " " << offset;
+            if (particles == 61) EXPECT_LT(o.rim_speed, 0.03) << offset;
+        }
 }
 
 // Oblique, the colour law with rim points and the angular-momentum-exact
@@ -285,14 +292,14 @@ TEST(Collision, RimPointsStopTheSpin)
 // deflection against the rigid-disk ideal is recorded.
 TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
 {
-  for (int particles : {61, 127})
-    for (double offset : {0.2, 0.4, 0.6}) {
-      const Oblique o =
-          oblique_collision(particles, "colour rim_points 2", offset, "momentum corrected");
-      EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
-      EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
-      EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
-    }
+    for (int particles : {61, 127})
+        for (double offset : {0.2, 0.4, 0.6}) {
+            const Oblique o =
+                oblique_collision(particles, "colour rim_points 2", offset, "momentum corrected");
+            EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
+            EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
+            EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
+        }
 }
 
 // Oblique, the outline law (normal outline): the contact integrates the
@@ -306,15 +313,15 @@ TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
 // values in doc/fix_sphgran_contact.rst).
 TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
 {
-  for (int particles : {61, 127})
-    for (double offset : {0.2, 0.4, 0.6}) {
-      const Oblique o = oblique_collision(particles, "outline", offset);
-      EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
-      EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
-      EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
-      EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
-      EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.05) << particles << " " << offset;
-    }
+    for (int particles : {61, 127})
+        for (double offset : {0.2, 0.4, 0.6}) {
+            const Oblique o = oblique_collision(particles, "outline", offset);
+            EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
+            EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
+            EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
+            EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
+            EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.05) << particles << " " << offset;
+        }
 }
 
 namespace {
@@ -323,23 +330,24 @@ namespace {
 // `distance` apart on the x axis: contact force on the second disk along x
 // and y, and the torque on each about its own centre of mass
 struct RestingPair {
-  double fx, fy, torque_a, torque_b, couple;
+    double fx, fy, torque_a, torque_b, couple;
 };
 
-RestingPair resting_pair(int particles, double distance, double turn, const std::string &options = "")
+RestingPair resting_pair(int particles, double distance, double turn,
+                         const std::string &options = "")
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(particles, ""));
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-            "create_atoms 0 single " + std::to_string(distance) + " 0 0 mol disk 2 rotate " +
-                std::to_string(turn) + " 0 0 1",
-            "group a molecule 1", "group b molecule 2", "fix int all sphgran/integrate",
-            "fix contact all sphgran/contact " + options, "run 0"});
-  return {lmp.equal("fcm(b,x)"), lmp.equal("fcm(b,y)"), lmp.equal("torque(a,z)"),
-          lmp.equal("torque(b,z)"), lmp.equal("f_contact[4]")};
+    Lammps lmp;
+    lmp.cmds(disk_scene(particles, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "create_atoms 0 single " + std::to_string(distance) + " 0 0 mol disk 2 rotate " +
+                  std::to_string(turn) + " 0 0 1",
+              "group a molecule 1", "group b molecule 2", "fix int all sphgran/integrate",
+              "fix contact all sphgran/contact " + options, "run 0"});
+    return {lmp.equal("fcm(b,x)"), lmp.equal("fcm(b,y)"), lmp.equal("torque(a,z)"),
+            lmp.equal("torque(b,z)"), lmp.equal("f_contact[4]")};
 }
 
-}    // namespace
+} // namespace
 
 // Two resting disks pressed together at 12 registrations across one rim
 // spacing. The colour law's force stays normal (|F_t| / F_n <= 0.02; the
@@ -352,44 +360,50 @@ RestingPair resting_pair(int particles, double distance, double turn, const std:
 // most; doc/fix_sphgran_contact.rst).
 TEST(Contact, ColourLawRegistrationScan)
 {
-  for (const std::string options : {"", "rim_points 2", "normal outline"})
-    for (int particles : {61, 127}) {
-      const double dp = ring_spacing(particles, RADIUS);
-      const double rim_spacing = 60.0 / outer_ring(particles);
-      for (double overlap : {0.05, 0.15}) {
-        std::vector<double> normal_force;
-        double worst_ratio = 0.0, worst_torque = 0.0, worst_couple = 0.0;
-        for (int k = 0; k < 12; k++) {
-          const RestingPair p = resting_pair(particles, 2.0 * RADIUS - overlap * dp,
-                                             rim_spacing * k / 12.0, options);
-          normal_force.push_back(p.fx);
-          worst_ratio = std::max(worst_ratio, std::fabs(p.fy) / p.fx);
-          worst_torque = std::max({worst_torque, std::fabs(p.torque_a) / (p.fx * RADIUS),
-                                   std::fabs(p.torque_b) / (p.fx * RADIUS)});
-          worst_couple = std::max(worst_couple, std::fabs(p.couple) / (p.fx * dp));
-          EXPECT_GT(p.fx, 0.0) << particles << " particles, overlap " << overlap << ", turn " << k
-                               << " " << options;
+    for (const std::string options : {"", "rim_points 2", "normal outline"})
+        for (int particles : {61, 127}) {
+            const double dp          = ring_spacing(particles, RADIUS);
+            const double rim_spacing = 60.0 / outer_ring(particles);
+            for (double overlap : {0.05, 0.15}) {
+                std::vector<double> normal_force;
+                double worst_ratio = 0.0, worst_torque = 0.0, worst_couple = 0.0;
+                for (int k = 0; k < 12; k++) {
+                    const RestingPair p = resting_pair(particles, 2.0 * RADIUS - overlap * dp,
+                                                       rim_spacing * k / 12.0, options);
+                    normal_force.push_back(p.fx);
+                    worst_ratio  = std::max(worst_ratio, std::fabs(p.fy) / p.fx);
+                    worst_torque = std::max({worst_torque, std::fabs(p.torque_a) / (p.fx * RADIUS),
+                                             std::fabs(p.torque_b) / (p.fx * RADIUS)});
+                    worst_couple = std::max(worst_couple, std::fabs(p.couple) / (p.fx * dp));
+                    EXPECT_GT(p.fx, 0.0) << particles << " particles, overlap " << overlap
+                                         << ", turn " << k << " " << options;
+                }
+                double mean = 0.0;
+                for (double f : normal_force)
+                    mean += f / normal_force.size();
+                const auto range = std::minmax_element(normal_force.begin(), normal_force.end());
+                const std::string where =
+                    std::to_string(particles) + " " + std::to_string(overlap) + " " + options;
+                EXPECT_LE(worst_ratio, 0.02) << where;
+                EXPECT_LT(worst_couple, 1e-12) << where;
+                const bool rim_points = !options.empty();
+                if (rim_points) EXPECT_LE(worst_torque, 0.01) << where;
+                if (overlap > 0.1 && (rim_points || particles == 61)) {
+                    EXPECT_GT(*range.first / mean, 0.9) << where;
+                    EXPECT_LT(*range.second / mean, 1.1) << where;
+                }
+                const std::string tag = std::to_string(particles) + "_" +
+                                        std::to_string((int)(overlap * 100)) +
+                                        (rim_points ? "_" + options : "");
+                ::testing::Test::RecordProperty("tangential_over_normal_" + tag,
+                                                as_text(worst_ratio));
+                ::testing::Test::RecordProperty("torque_over_FnR_" + tag, as_text(worst_torque));
+                ::testing::Test::RecordProperty("Fn_min_over_mean_" + tag,
+                                                as_text(*range.first / mean));
+                ::testing::Test::RecordProperty("Fn_max_over_mean_" + tag,
+                                                as_text(*range.second / mean));
+            }
         }
-        double mean = 0.0;
-        for (double f : normal_force) mean += f / normal_force.size();
-        const auto range = std::minmax_element(normal_force.begin(), normal_force.end());
-        const std::string where = std::to_string(particles) + " " + std::to_string(overlap) + " " + options;
-        EXPECT_LE(worst_ratio, 0.02) << where;
-        EXPECT_LT(worst_couple, 1e-12) << where;
-        const bool rim_points = !options.empty();
-        if (rim_points) EXPECT_LE(worst_torque, 0.01) << where;
-        if (overlap > 0.1 && (rim_points || particles == 61)) {
-          EXPECT_GT(*range.first / mean, 0.9) << where;
-          EXPECT_LT(*range.second / mean, 1.1) << where;
-        }
-        const std::string tag = std::to_string(particles) + "_" +
-            std::to_string((int) (overlap * 100)) + (rim_points ? "_" + options : "");
-        ::testing::Test::RecordProperty("tangential_over_normal_" + tag, as_text(worst_ratio));
-        ::testing::Test::RecordProperty("torque_over_FnR_" + tag, as_text(worst_torque));
-        ::testing::Test::RecordProperty("Fn_min_over_mean_" + tag, as_text(*range.first / mean));
-        ::testing::Test::RecordProperty("Fn_max_over_mean_" + tag, as_text(*range.second / mean));
-      }
-    }
 }
 
 // The contact is at the outline: two resting disks whose centres are
@@ -398,17 +412,17 @@ TEST(Contact, ColourLawRegistrationScan)
 // spacing apart, with and without rim points.
 TEST(Contact, ColourLawTouchesAtTheOutline)
 {
-  for (int particles : {19, 37, 61, 91}) {
-    const double dp = ring_spacing(particles, RADIUS);
-    const double rim_spacing = 60.0 / outer_ring(particles);
-    for (const std::string options : {"", "rim_points 2", "normal outline"})
-      for (double turn : {0.0, 0.5 * rim_spacing}) {
-        EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, options).fx, 0.0)
-            << particles << " turn " << turn << " " << options;
-        EXPECT_GT(resting_pair(particles, 2.0 * RADIUS - 0.05 * dp, turn, options).fx, 0.0)
-            << particles << " turn " << turn << " " << options;
-      }
-  }
+    for (int particles : {19, 37, 61, 91}) {
+        const double dp          = ring_spacing(particles, RADIUS);
+        const double rim_spacing = 60.0 / outer_ring(particles);
+        for (const std::string options : {"", "rim_points 2", "normal outline"})
+            for (double turn : {0.0, 0.5 * rim_spacing}) {
+                EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, options).fx, 0.0)
+                    << particles << " turn " << turn << " " << options;
+                EXPECT_GT(resting_pair(particles, 2.0 * RADIUS - 0.05 * dp, turn, options).fx, 0.0)
+                    << particles << " turn " << turn << " " << options;
+            }
+    }
 }
 
 // A disk thrown at a wall: it bounces, no particle passes the wall, and
@@ -416,29 +430,31 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
 // without rim points.
 TEST(Wall, NormalImpactBalancesTheWallImpulse)
 {
-  for (const std::string options : {"", "rim_points 2", "normal outline"}) {
-    Lammps lmp;
-    lmp.cmds(disk_scene(61, ""));
-    const double wall = RADIUS + 0.1e-3;
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
-              "fix wall all sphgran/wall xhi " + std::to_string(wall), "velocity all set 2.0 0 NULL",
-              "fix impulse all ave/time 1 1 1 f_wall[2] ave running", "run 0"});
-    const double p0 = lmp.equal("mass(all)*vcm(all,x)");
-    double rightmost = -1.0;
-    for (int k = 0; k < 20; k++) {
-      lmp.cmd("run 100 pre no post no");
-      rightmost = std::max(rightmost, lmp.equal("bound(all,xmax)"));
+    for (const std::string options : {"", "rim_points 2", "normal outline"}) {
+        Lammps lmp;
+        lmp.cmds(disk_scene(61, ""));
+        const double wall = RADIUS + 0.1e-3;
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+                  "fix wall all sphgran/wall xhi " + std::to_string(wall),
+                  "velocity all set 2.0 0 NULL",
+                  "fix impulse all ave/time 1 1 1 f_wall[2] ave running", "run 0"});
+        const double p0  = lmp.equal("mass(all)*vcm(all,x)");
+        double rightmost = -1.0;
+        for (int k = 0; k < 20; k++) {
+            lmp.cmd("run 100 pre no post no");
+            rightmost = std::max(rightmost, lmp.equal("bound(all,xmax)"));
+        }
+        const double p1 = lmp.equal("mass(all)*vcm(all,x)");
+        // the running average has 2001 samples: steps 0 to 2000
+        const double impulse = lmp.equal("f_impulse") * 2001 * 1e-7;
+        EXPECT_LT(p1, 0.0) << options;
+        EXPECT_NEAR(p1 - p0, -impulse, 1e-9 * std::fabs(p0)) << options;
+        EXPECT_LT(rightmost, wall) << options;
+        ::testing::Test::RecordProperty("wall_restitution" +
+                                            std::string(options.empty() ? "" : "_" + options),
+                                        as_text(-p1 / p0));
     }
-    const double p1 = lmp.equal("mass(all)*vcm(all,x)");
-    // the running average has 2001 samples: steps 0 to 2000
-    const double impulse = lmp.equal("f_impulse") * 2001 * 1e-7;
-    EXPECT_LT(p1, 0.0) << options;
-    EXPECT_NEAR(p1 - p0, -impulse, 1e-9 * std::fabs(p0)) << options;
-    EXPECT_LT(rightmost, wall) << options;
-    ::testing::Test::RecordProperty("wall_restitution" + std::string(options.empty() ? "" : "_" + options),
-                                    as_text(-p1 / p0));
-  }
 }
 
 namespace {
@@ -447,25 +463,25 @@ namespace {
 // wall (face xlo, xhi, ylo or yhi): the wall's push and the torque about
 // the disk's centre
 struct WallPress {
-  double push, torque;
+    double push, torque;
 };
 
 WallPress pressed_on_wall(int particles, const std::string &face, double overlap, double turn,
                           const std::string &options)
 {
-  const double dp = ring_spacing(particles, RADIUS);
-  const bool hi = face[1] == 'h';
-  const double position = (hi ? 1.0 : -1.0) * (RADIUS - overlap * dp);
-  Lammps lmp;
-  lmp.cmds(disk_scene(particles, ""));
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
-            "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
-            "fix wall all sphgran/wall " + face + " " + std::to_string(position), "run 0"});
-  const double force = lmp.equal(std::string("fcm(all,") + face[0] + ")");
-  return {hi ? -force : force, lmp.equal("torque(all,z)")};
+    const double dp       = ring_spacing(particles, RADIUS);
+    const bool hi         = face[1] == 'h';
+    const double position = (hi ? 1.0 : -1.0) * (RADIUS - overlap * dp);
+    Lammps lmp;
+    lmp.cmds(disk_scene(particles, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+              "fix wall all sphgran/wall " + face + " " + std::to_string(position), "run 0"});
+    const double force = lmp.equal(std::string("fcm(all,") + face[0] + ")");
+    return {hi ? -force : force, lmp.equal("torque(all,z)")};
 }
 
-}    // namespace
+} // namespace
 
 // A disk pressed on each of the four walls at 12 registrations across one
 // rim spacing: on the particles alone the push misses the centre (torque
@@ -475,44 +491,49 @@ WallPress pressed_on_wall(int particles, const std::string &face, double overlap
 // (measured 0.0056 and 2.4% at most, the same on every face).
 TEST(Wall, RimPointsCentreThePush)
 {
-  const int particles = 61;
-  const double rim_spacing = 60.0 / outer_ring(particles);
-  for (const std::string face : {"xlo", "xhi", "ylo", "yhi"})
-    for (const std::string options : {"", "rim_points 2", "normal outline"})
-      for (double overlap : {0.05, 0.15}) {
-        std::vector<double> push;
-        double worst_torque = 0.0;
-        for (int k = 0; k < 12; k++) {
-          const WallPress w =
-              pressed_on_wall(particles, face, overlap, rim_spacing * k / 12.0, options);
-          EXPECT_GT(w.push, 0.0) << face << " " << overlap << " " << options;
-          push.push_back(w.push);
-          worst_torque = std::max(worst_torque, std::fabs(w.torque) / (w.push * RADIUS));
-        }
-        double mean = 0.0;
-        for (double f : push) mean += f / push.size();
-        const auto range = std::minmax_element(push.begin(), push.end());
-        if (!options.empty()) {
-          EXPECT_LE(worst_torque, 0.01) << face << " " << overlap;
-          EXPECT_GT(*range.first / mean, 0.9) << face << " " << overlap;
-          EXPECT_LT(*range.second / mean, 1.1) << face << " " << overlap;
-        }
-        const std::string tag = face + "_" + std::to_string((int) (overlap * 100)) +
-            (options.empty() ? "" : "_" + options);
-        ::testing::Test::RecordProperty("wall_torque_over_FnR_" + tag, as_text(worst_torque));
-        ::testing::Test::RecordProperty("wall_Fn_min_over_mean_" + tag, as_text(*range.first / mean));
-        ::testing::Test::RecordProperty("wall_Fn_max_over_mean_" + tag, as_text(*range.second / mean));
-      }
+    const int particles      = 61;
+    const double rim_spacing = 60.0 / outer_ring(particles);
+    for (const std::string face : {"xlo", "xhi", "ylo", "yhi"})
+        for (const std::string options : {"", "rim_points 2", "normal outline"})
+            for (double overlap : {0.05, 0.15}) {
+                std::vector<double> push;
+                double worst_torque = 0.0;
+                for (int k = 0; k < 12; k++) {
+                    const WallPress w =
+                        pressed_on_wall(particles, face, overlap, rim_spacing * k / 12.0, options);
+                    EXPECT_GT(w.push, 0.0) << face << " " << overlap << " " << options;
+                    push.push_back(w.push);
+                    worst_torque = std::max(worst_torque, std::fabs(w.torque) / (w.push * RADIUS));
+                }
+                double mean = 0.0;
+                for (double f : push)
+                    mean += f / push.size();
+                const auto range = std::minmax_element(push.begin(), push.end());
+                if (!options.empty()) {
+                    EXPECT_LE(worst_torque, 0.01) << face << " " << overlap;
+                    EXPECT_GT(*range.first / mean, 0.9) << face << " " << overlap;
+                    EXPECT_LT(*range.second / mean, 1.1) << face << " " << overlap;
+                }
+                const std::string tag = face + "_" + std::to_string((int)(overlap * 100)) +
+                                        (options.empty() ? "" : "_" + options);
+                ::testing::Test::RecordProperty("wall_torque_over_FnR_" + tag,
+                                                as_text(worst_torque));
+                ::testing::Test::RecordProperty("wall_Fn_min_over_mean_" + tag,
+                                                as_text(*range.first / mean));
+                ::testing::Test::RecordProperty("wall_Fn_max_over_mean_" + tag,
+                                                as_text(*range.second / mean));
+            }
 }
 
 // The wall needs the contact fix's rim segments of the same step.
 TEST(Wall, RimPointsNeedTheContactFixFirst)
 {
-  auto scene = disk_scene(61, "");
-  scene.insert(scene.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-                             "fix int all sphgran/integrate", "fix wall all sphgran/wall ylo -0.0031",
-                             "fix contact all sphgran/contact rim_points 2"});
-  expect_error(scene, "run 0", "define the contact fix before the wall fix");
+    auto scene = disk_scene(61, "");
+    scene.insert(scene.end(),
+                 {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "fix wall all sphgran/wall ylo -0.0031",
+                  "fix contact all sphgran/contact rim_points 2"});
+    expect_error(scene, "run 0", "define the contact fix before the wall fix");
 }
 
 // A disk sliding on a wall across the boundary of two ranks: the rim points'
@@ -520,97 +541,98 @@ TEST(Wall, RimPointsNeedTheContactFixFirst)
 // 2 ranks agree.
 TEST(Wall, RimPointsOnOneRankAndTwoRanksAgree)
 {
-  int nprocs, me;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
-  const double dp = ring_spacing(61, RADIUS);
-  for (const std::string options : {"rim_points 2", "normal outline"}) {
-    auto scene = disk_scene(61, "");
-    scene.insert(scene.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 3 0 0 1",
-                               "fix int all sphgran/integrate",
-                               "fix contact all sphgran/contact " + options,
-                               "fix wall all sphgran/wall ylo " + std::to_string(-RADIUS + 0.1 * dp),
-                               "velocity all set 0.5 -0.5 NULL",
-                               "fix push all ave/time 1 1 1 f_wall[3] ave running"});
-    const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
-    State serial(fields.size());
-    double serial_push = 0.0;
-    if (me == 0) {
-      Lammps lmp(MPI_COMM_SELF);
-      lmp.cmds(scene);
-      lmp.cmd("run 1500");
-      serial = state_of(lmp, fields);
-      serial_push = lmp.equal("f_push");
+    int nprocs, me;
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+    const double dp = ring_spacing(61, RADIUS);
+    for (const std::string options : {"rim_points 2", "normal outline"}) {
+        auto scene = disk_scene(61, "");
+        scene.insert(scene.end(),
+                     {"create_atoms 0 single 0 0 0 mol disk 1 rotate 3 0 0 1",
+                      "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+                      "fix wall all sphgran/wall ylo " + std::to_string(-RADIUS + 0.1 * dp),
+                      "velocity all set 0.5 -0.5 NULL",
+                      "fix push all ave/time 1 1 1 f_wall[3] ave running"});
+        const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+        State serial(fields.size());
+        double serial_push = 0.0;
+        if (me == 0) {
+            Lammps lmp(MPI_COMM_SELF);
+            lmp.cmds(scene);
+            lmp.cmd("run 1500");
+            serial      = state_of(lmp, fields);
+            serial_push = lmp.equal("f_push");
+        }
+        broadcast(serial, 0);
+        MPI_Bcast(&serial_push, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
+        scene.insert(scene.begin() + 4, "processors 2 1 1");
+        Lammps lmp(MPI_COMM_WORLD);
+        lmp.cmds(scene);
+        lmp.cmd("run 1500");
+        EXPECT_GT(serial_push, 0.0) << options;
+        EXPECT_NEAR(lmp.equal("f_push"), serial_push, 1e-10 * serial_push) << options;
+        const double worst = relative_difference(serial, state_of(lmp, fields));
+        EXPECT_LT(worst, 1e-10) << options;
+        ::testing::Test::RecordProperty("wall_one_vs_two_ranks_" + options, as_text(worst));
     }
-    broadcast(serial, 0);
-    MPI_Bcast(&serial_push, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
-    scene.insert(scene.begin() + 4, "processors 2 1 1");
-    Lammps lmp(MPI_COMM_WORLD);
-    lmp.cmds(scene);
-    lmp.cmd("run 1500");
-    EXPECT_GT(serial_push, 0.0) << options;
-    EXPECT_NEAR(lmp.equal("f_push"), serial_push, 1e-10 * serial_push) << options;
-    const double worst = relative_difference(serial, state_of(lmp, fields));
-    EXPECT_LT(worst, 1e-10) << options;
-    ::testing::Test::RecordProperty("wall_one_vs_two_ranks_" + options, as_text(worst));
-  }
 }
 
 namespace {
 
 void one_rank_and_two_ranks_agree(std::vector<std::string> scene, const std::string &normal)
 {
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
-  // running means of the touching pairs and of the couple of the contact
-  // forces, summed over the ranks
-  scene.insert(scene.end(),
-               {"fix touching all ave/time 1 1 1 f_contact[1] ave running",
-                "fix couple all ave/time 1 1 1 f_contact[4] ave running"});
-  State serial(fields.size() + 1);
-  if (me == 0) {
-    Lammps lmp(MPI_COMM_SELF);
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+    // running means of the touching pairs and of the couple of the contact
+    // forces, summed over the ranks
+    scene.insert(scene.end(), {"fix touching all ave/time 1 1 1 f_contact[1] ave running",
+                               "fix couple all ave/time 1 1 1 f_contact[4] ave running"});
+    State serial(fields.size() + 1);
+    if (me == 0) {
+        Lammps lmp(MPI_COMM_SELF);
+        lmp.cmds(scene);
+        lmp.cmd("run 3000");
+        serial = state_of(lmp, fields);
+        serial.push_back({lmp.equal("f_touching"), lmp.equal("f_couple")});
+    }
+    broadcast(serial, 0);
+
+    scene.insert(scene.begin() + 4, "processors 2 1 1");
+    Lammps lmp(MPI_COMM_WORLD);
     lmp.cmds(scene);
     lmp.cmd("run 3000");
-    serial = state_of(lmp, fields);
-    serial.push_back({lmp.equal("f_touching"), lmp.equal("f_couple")});
-  }
-  broadcast(serial, 0);
-
-  scene.insert(scene.begin() + 4, "processors 2 1 1");
-  Lammps lmp(MPI_COMM_WORLD);
-  lmp.cmds(scene);
-  lmp.cmd("run 3000");
-  // the disks touch from about step 2000 on: the comparison covers contact
-  const std::vector<double> contact = serial.back();
-  serial.pop_back();
-  EXPECT_GT(contact[0], 0.0) << normal;
-  EXPECT_EQ(lmp.equal("f_touching"), contact[0]) << normal;
-  EXPECT_NEAR(lmp.equal("f_couple"), contact[1], 1e-9 * std::fabs(contact[1]) + 1e-15) << normal;
-  ::testing::Test::RecordProperty("mean_contact_couple_" + normal, as_text(contact[1]));
-  const double worst = relative_difference(serial, state_of(lmp, fields));
-  EXPECT_LT(worst, 1e-10) << normal;
-  ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference_" + normal, as_text(worst));
+    // the disks touch from about step 2000 on: the comparison covers contact
+    const std::vector<double> contact = serial.back();
+    serial.pop_back();
+    EXPECT_GT(contact[0], 0.0) << normal;
+    EXPECT_EQ(lmp.equal("f_touching"), contact[0]) << normal;
+    EXPECT_NEAR(lmp.equal("f_couple"), contact[1], 1e-9 * std::fabs(contact[1]) + 1e-15) << normal;
+    ::testing::Test::RecordProperty("mean_contact_couple_" + normal, as_text(contact[1]));
+    const double worst = relative_difference(serial, state_of(lmp, fields));
+    EXPECT_LT(worst, 1e-10) << normal;
+    ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference_" + normal,
+                                    as_text(worst));
 }
 
-}    // namespace
+} // namespace
 
 // Disks on two ranks collide exactly as on one, with each contact normal and
 // with the colour law's rim points.
 TEST(Collision, OneRankAndTwoRanksAgree)
 {
-  int nprocs;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
-  for (const char *normal : {"average", "central", "colour"})
-    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, std::string("normal ") + normal),
-                                 normal);
-  // the rim points' forces on ghosts return to their owners (reverse comm)
-  one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "rim_points 2"), "colour_rim_points");
-  // the outline law's forces on ghosts too, and its chains across the ranks
-  one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline"), "outline");
+    int nprocs;
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+    for (const char *normal : {"average", "central", "colour"})
+        one_rank_and_two_ranks_agree(
+            two_disks(1.0, 0.3 * RADIUS, 61, std::string("normal ") + normal), normal);
+    // the rim points' forces on ghosts return to their owners (reverse comm)
+    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "rim_points 2"),
+                                 "colour_rim_points");
+    // the outline law's forces on ghosts too, and its chains across the ranks
+    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline"), "outline");
 }
 
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing
@@ -618,53 +640,55 @@ TEST(Collision, OneRankAndTwoRanksAgree)
 // kernel and the touching point with the other's particle diameter.
 TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
 {
-  const double ratio = 1.4, dp = ring_spacing(37, RADIUS);
-  for (const std::string options : {"", "normal outline"})
-    for (double turn : {0.0, 10.0}) {
-      for (double gap : {0.05, -0.05}) {
-        Lammps lmp;
-        lmp.cmds(
-            {"units si", "dimension 2", "boundary f f p", "atom_style sphgran",
-             "region box block -0.03 0.03 -0.03 0.03 -1e-3 1e-3", "create_box 2 box",
-             "molecule disk " + source_dir() + "/examples/disks/disk37.mol",
-             "molecule large " + source_dir() + "/examples/disks/disk37-large.mol",
-             "create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
-             "create_atoms 0 single " + std::to_string(RADIUS * (1 + ratio) + gap * dp) +
-                 " 0 0 mol large 2 rotate 0 0 0 1",
-             "group b molecule 2", "pair_style sphgran/elastic",
-             "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
-                 std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
-             "pair_coeff 2 2 " + source_dir() + "/potentials/lead.sphgran h " +
-                 std::to_string(1.5 * ratio * dp) + " dp " + std::to_string(ratio * dp),
-             "neighbor " + std::to_string(0.3 * dp) + " bin", "fix int all sphgran/integrate",
-             "fix contact all sphgran/contact " + options, "run 0"});
-        const double fx = lmp.equal("fcm(b,x)");
-        if (gap > 0.0)
-          EXPECT_EQ(fx, 0.0) << "turn " << turn << " " << options;
-        else
-          EXPECT_GT(fx, 0.0) << "turn " << turn << " " << options;
-      }
-    }
+    const double ratio = 1.4, dp = ring_spacing(37, RADIUS);
+    for (const std::string options : {"", "normal outline"})
+        for (double turn : {0.0, 10.0}) {
+            for (double gap : {0.05, -0.05}) {
+                Lammps lmp;
+                lmp.cmds(
+                    {"units si", "dimension 2", "boundary f f p", "atom_style sphgran",
+                     "region box block -0.03 0.03 -0.03 0.03 -1e-3 1e-3", "create_box 2 box",
+                     "molecule disk " + source_dir() + "/examples/disks/disk37.mol",
+                     "molecule large " + source_dir() + "/examples/disks/disk37-large.mol",
+                     "create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) +
+                         " 0 0 1",
+                     "create_atoms 0 single " + std::to_string(RADIUS * (1 + ratio) + gap * dp) +
+                         " 0 0 mol large 2 rotate 0 0 0 1",
+                     "group b molecule 2", "pair_style sphgran/elastic",
+                     "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
+                         std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
+                     "pair_coeff 2 2 " + source_dir() + "/potentials/lead.sphgran h " +
+                         std::to_string(1.5 * ratio * dp) + " dp " + std::to_string(ratio * dp),
+                     "neighbor " + std::to_string(0.3 * dp) + " bin",
+                     "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+                     "run 0"});
+                const double fx = lmp.equal("fcm(b,x)");
+                if (gap > 0.0)
+                    EXPECT_EQ(fx, 0.0) << "turn " << turn << " " << options;
+                else
+                    EXPECT_GT(fx, 0.0) << "turn " << turn << " " << options;
+            }
+        }
 }
 
 // Disks created on top of each other get a WARNING at their first run;
 // disks that merely touch do not.
 TEST(Contact, OverlappingDisksAreWarnedAbout)
 {
-  const double dp = ring_spacing(61, RADIUS);
-  for (double overlap : {0.15, 1.5}) {
-    Lammps lmp;
-    lmp.cmds(disk_scene(61, ""));
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-              "create_atoms 0 single " + std::to_string(2.0 * RADIUS - overlap * dp) +
-                  " 0 0 mol disk 2 rotate 0 0 0 1",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
-    const int before = lmp.lmp->error->get_numwarn();
-    lmp.cmd("run 0");
-    EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
-    lmp.cmd("run 0");    // once: not again at the next run
-    EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
-  }
+    const double dp = ring_spacing(61, RADIUS);
+    for (double overlap : {0.15, 1.5}) {
+        Lammps lmp;
+        lmp.cmds(disk_scene(61, ""));
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "create_atoms 0 single " + std::to_string(2.0 * RADIUS - overlap * dp) +
+                      " 0 0 mol disk 2 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
+        const int before = lmp.lmp->error->get_numwarn();
+        lmp.cmd("run 0");
+        EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
+        lmp.cmd("run 0"); // once: not again at the next run
+        EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
+    }
 }
 
 // Two disks in contact continue across a restart file written during the
@@ -672,78 +696,81 @@ TEST(Contact, OverlappingDisksAreWarnedAbout)
 // disks are deformed when it is written, so recomputing them would not do).
 TEST(Contact, ColourLawContinuesAcrossRestart)
 {
-  int nprocs;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  for (const std::string options : {"", "rim_points 2", "normal outline"}) {
-    // written at step 2300 of the 2600 ('*' is the step)
-    const std::string stem = "sphgran_contact_restart." + std::to_string(nprocs) +
-        (options.empty() ? "" : options == "rim_points 2" ? ".rim" : ".outline");
-    const std::string root = stem + ".*.bin", file = stem + ".2300.bin";
-    const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
-    State continued, restarted;
-    double touching;
-    {
-      Lammps lmp;
-      lmp.cmds(two_disks(1.0, 0.3 * RADIUS, 61, options));
-      // lists rebuilt at the step of the file and atoms never sorted (a run's
-      // setup sorts them), so that both runs sum the forces in the same
-      // order: the order alone makes 1e-12 here (a 1e-18 m displacement of
-      // one atom grows to 1.8e-12 over the 300 steps of contact)
-      lmp.cmds({"neigh_modify every 100 delay 0 check no", "atom_modify sort 0 0.0",
-                "restart 2300 " + root, "run 2600"});
-      touching = lmp.equal("f_contact[1]");
-      continued = state_of(lmp, fields);
+    int nprocs;
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    for (const std::string options : {"", "rim_points 2", "normal outline"}) {
+        // written at step 2300 of the 2600 ('*' is the step)
+        const std::string stem = "sphgran_contact_restart." + std::to_string(nprocs) +
+                                 (options.empty()             ? ""
+                                  : options == "rim_points 2" ? ".rim"
+                                                              : ".outline");
+        const std::string root = stem + ".*.bin", file = stem + ".2300.bin";
+        const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
+        State continued, restarted;
+        double touching;
+        {
+            Lammps lmp;
+            lmp.cmds(two_disks(1.0, 0.3 * RADIUS, 61, options));
+            // lists rebuilt at the step of the file and atoms never sorted (a run's
+            // setup sorts them), so that both runs sum the forces in the same
+            // order: the order alone makes 1e-12 here (a 1e-18 m displacement of
+            // one atom grows to 1.8e-12 over the 300 steps of contact)
+            lmp.cmds({"neigh_modify every 100 delay 0 check no", "atom_modify sort 0 0.0",
+                      "restart 2300 " + root, "run 2600"});
+            touching  = lmp.equal("f_contact[1]");
+            continued = state_of(lmp, fields);
+        }
+        {
+            Lammps lmp;
+            lmp.cmds({"read_restart " + file,
+                      "neighbor " + std::to_string(0.3 * ring_spacing(61, RADIUS)) + " bin",
+                      "neigh_modify every 100 delay 0 check no", "atom_modify sort 0 0.0",
+                      "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
+                      "run 300"});
+            restarted = state_of(lmp, fields);
+        }
+        EXPECT_GT(touching, 0.0) << options; // the comparison covers contact
+        expect_restart_continues(continued, restarted, file, options.empty() ? "" : "_" + options);
     }
-    {
-      Lammps lmp;
-      lmp.cmds({"read_restart " + file,
-                "neighbor " + std::to_string(0.3 * ring_spacing(61, RADIUS)) + " bin",
-                "neigh_modify every 100 delay 0 check no", "atom_modify sort 0 0.0", "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
-                "run 300"});
-      restarted = state_of(lmp, fields);
-    }
-    EXPECT_GT(touching, 0.0) << options;    // the comparison covers contact
-    expect_restart_continues(continued, restarted, file, options.empty() ? "" : "_" + options);
-  }
 }
 
 // The cyclic waveform drives a wall through a variable and continues across
 // a restart file written during the run as if the run had not stopped.
 TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
 {
-  const std::string file = "sphgran_cyclic_test.150.bin";
-  const std::vector<std::string> protocol = {
-      "fix cyc all sphgran/cyclic amplitude 1e-4 speed 5 hold 1e-5 cycles 2",
-      "variable xhi equal 0.0031-f_cyc[1]", "fix wall all sphgran/wall xhi v_xhi"};
-  double continued_position, continued_force, restarted_position, restarted_force;
-  {
-    Lammps lmp;
-    lmp.cmds(disk_scene(61, ""));
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
-    lmp.cmds(protocol);
-    lmp.cmds({"restart 150 sphgran_cyclic_test.*.bin", "run 250"});
-    // 250 steps of 1e-7 s: compressing for 2e-5 s, then holding
-    EXPECT_NEAR(lmp.equal("f_cyc[1]"), 1e-4, 1e-12);
-    EXPECT_EQ(lmp.equal("f_cyc[4]"), 2.0);
-    EXPECT_GT(lmp.equal("f_wall[2]"), 0.0);
-    continued_position = lmp.equal("f_wall[6]");
-    continued_force = lmp.equal("f_wall[2]");
-  }
-  {
-    Lammps lmp;
-    lmp.cmds({"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
-              "fix contact all sphgran/contact"});
-    lmp.cmds(protocol);
-    lmp.cmd("run 100");
-    restarted_position = lmp.equal("f_wall[6]");
-    restarted_force = lmp.equal("f_wall[2]");
-  }
-  EXPECT_DOUBLE_EQ(restarted_position, continued_position);
-  EXPECT_NEAR(restarted_force, continued_force, 1e-12 * std::fabs(continued_force));
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me == 0) std::remove(file.c_str());
+    const std::string file                  = "sphgran_cyclic_test.150.bin";
+    const std::vector<std::string> protocol = {
+        "fix cyc all sphgran/cyclic amplitude 1e-4 speed 5 hold 1e-5 cycles 2",
+        "variable xhi equal 0.0031-f_cyc[1]", "fix wall all sphgran/wall xhi v_xhi"};
+    double continued_position, continued_force, restarted_position, restarted_force;
+    {
+        Lammps lmp;
+        lmp.cmds(disk_scene(61, ""));
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
+        lmp.cmds(protocol);
+        lmp.cmds({"restart 150 sphgran_cyclic_test.*.bin", "run 250"});
+        // 250 steps of 1e-7 s: compressing for 2e-5 s, then holding
+        EXPECT_NEAR(lmp.equal("f_cyc[1]"), 1e-4, 1e-12);
+        EXPECT_EQ(lmp.equal("f_cyc[4]"), 2.0);
+        EXPECT_GT(lmp.equal("f_wall[2]"), 0.0);
+        continued_position = lmp.equal("f_wall[6]");
+        continued_force    = lmp.equal("f_wall[2]");
+    }
+    {
+        Lammps lmp;
+        lmp.cmds({"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
+                  "fix contact all sphgran/contact"});
+        lmp.cmds(protocol);
+        lmp.cmd("run 100");
+        restarted_position = lmp.equal("f_wall[6]");
+        restarted_force    = lmp.equal("f_wall[2]");
+    }
+    EXPECT_DOUBLE_EQ(restarted_position, continued_position);
+    EXPECT_NEAR(restarted_force, continued_force, 1e-12 * std::fabs(continued_force));
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    if (me == 0) std::remove(file.c_str());
 }
 
 // Brazilian test (examples/brazilian): a disk squeezed between two walls has
@@ -752,87 +779,88 @@ TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
 // stresses) approaches them as the disk resolution grows.
 namespace {
 struct CentreErrors {
-  double force_balance, error_xx, error_yy;
+    double force_balance, error_xx, error_yy;
 };
 
 CentreErrors brazilian(int particles)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(particles, "", 0.006));
-  const int rings = outer_ring(particles);
-  const double dp = ring_spacing(particles, RADIUS), spacing = 60.0 / rings;
-  const double turn = std::fmod(90.0 - spacing / 2.0, spacing);
-  const double top = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
-  const int steps = 7000, tail = 2800;
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
-            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
-            "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
-            "variable top equal " + std::to_string(top) + "-v_travel", "variable bottom equal -v_top",
-            "fix walls all sphgran/wall ylo v_bottom yhi v_top",
-            "compute state all property/atom rho esph sxx syy",
-            "fix state all ave/atom 1 " + std::to_string(tail) + " " + std::to_string(steps) +
-                " c_state[1] c_state[2] c_state[3] c_state[4]",
-            "fix force all ave/time 1 " + std::to_string(tail) + " " + std::to_string(steps) +
-                " f_walls[3] f_walls[4]",
-            "run " + std::to_string(steps)});
-  const double f_bottom = lmp.equal("f_force[1]"), f_top = lmp.equal("f_force[2]");
-  const double force = 0.5 * (f_bottom + f_top);
+    Lammps lmp;
+    lmp.cmds(disk_scene(particles, "", 0.006));
+    const int rings = outer_ring(particles);
+    const double dp = ring_spacing(particles, RADIUS), spacing = 60.0 / rings;
+    const double turn = std::fmod(90.0 - spacing / 2.0, spacing);
+    const double top  = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
+    const int steps = 7000, tail = 2800;
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+              "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
+              "variable top equal " + std::to_string(top) + "-v_travel",
+              "variable bottom equal -v_top", "fix walls all sphgran/wall ylo v_bottom yhi v_top",
+              "compute state all property/atom rho esph sxx syy",
+              "fix state all ave/atom 1 " + std::to_string(tail) + " " + std::to_string(steps) +
+                  " c_state[1] c_state[2] c_state[3] c_state[4]",
+              "fix force all ave/time 1 " + std::to_string(tail) + " " + std::to_string(steps) +
+                  " f_walls[3] f_walls[4]",
+              "run " + std::to_string(steps)});
+    const double f_bottom = lmp.equal("f_force[1]"), f_top = lmp.equal("f_force[2]");
+    const double force = 0.5 * (f_bottom + f_top);
 
-  auto *fix = lmp.lmp->modify->get_fix_by_id("state");
-  const SPHGRAN::MieGrueneisen eos(lead_material());
-  const SPHGRAN::CubicSpline2D kernel(1.5 * dp);
-  double sums[3] = {0.0, 0.0, 0.0}, all[3];
-  auto *atom = lmp.lmp->atom;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double *s = fix->array_atom[i];
-    const double w = atom->rmass[i] / s[0] * kernel.value(std::hypot(atom->x[i][0], atom->x[i][1]));
-    const double p = eos.pressure(s[0], s[1]);
-    sums[0] += w * (s[2] - p);
-    sums[1] += w * (s[3] - p);
-    sums[2] += w;
-  }
-  MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  const double diameter = 2.0 * RADIUS;
-  return {f_top / f_bottom - 1.0, (all[0] / all[2]) / (2 * force / (M_PI * diameter)) - 1.0,
-          (all[1] / all[2]) / (-6 * force / (M_PI * diameter)) - 1.0};
+    auto *fix = lmp.lmp->modify->get_fix_by_id("state");
+    const SPHGRAN::MieGrueneisen eos(lead_material());
+    const SPHGRAN::CubicSpline2D kernel(1.5 * dp);
+    double sums[3] = {0.0, 0.0, 0.0}, all[3];
+    auto *atom     = lmp.lmp->atom;
+    for (int i = 0; i < atom->nlocal; i++) {
+        const double *s = fix->array_atom[i];
+        const double w =
+            atom->rmass[i] / s[0] * kernel.value(std::hypot(atom->x[i][0], atom->x[i][1]));
+        const double p = eos.pressure(s[0], s[1]);
+        sums[0] += w * (s[2] - p);
+        sums[1] += w * (s[3] - p);
+        sums[2] += w;
+    }
+    MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    const double diameter = 2.0 * RADIUS;
+    return {f_top / f_bottom - 1.0, (all[0] / all[2]) / (2 * force / (M_PI * diameter)) - 1.0,
+            (all[1] / all[2]) / (-6 * force / (M_PI * diameter)) - 1.0};
 }
-}    // namespace
+} // namespace
 
 TEST(Wall, BrazilianCentreStressesConverge)
 {
-  const CentreErrors coarse = brazilian(19), fine = brazilian(61);
-  EXPECT_NEAR(fine.force_balance, 0.0, 1e-6);
-  EXPECT_LT(std::fabs(fine.error_xx), std::fabs(coarse.error_xx));
-  EXPECT_LT(std::fabs(fine.error_yy), std::fabs(coarse.error_yy));
-  ::testing::Test::RecordProperty("error_xx_19", as_text(coarse.error_xx));
-  ::testing::Test::RecordProperty("error_yy_19", as_text(coarse.error_yy));
-  ::testing::Test::RecordProperty("error_xx_61", as_text(fine.error_xx));
-  ::testing::Test::RecordProperty("error_yy_61", as_text(fine.error_yy));
+    const CentreErrors coarse = brazilian(19), fine = brazilian(61);
+    EXPECT_NEAR(fine.force_balance, 0.0, 1e-6);
+    EXPECT_LT(std::fabs(fine.error_xx), std::fabs(coarse.error_xx));
+    EXPECT_LT(std::fabs(fine.error_yy), std::fabs(coarse.error_yy));
+    ::testing::Test::RecordProperty("error_xx_19", as_text(coarse.error_xx));
+    ::testing::Test::RecordProperty("error_yy_19", as_text(coarse.error_yy));
+    ::testing::Test::RecordProperty("error_xx_61", as_text(fine.error_xx));
+    ::testing::Test::RecordProperty("error_yy_61", as_text(fine.error_yy));
 }
 
 // Two colliding disks make one disk contact: Z = 1, both rattlers.
 TEST(Coordination, TwoTouchingDisks)
 {
-  Lammps lmp;
-  lmp.cmds(two_disks(1.0, 0.0));
-  lmp.cmds({"compute z all sphgran/coord contact", "compute cl all sphgran/contact/local contact",
-            "compute nrows all reduce sum c_cl[1] inputs local", "thermo_style custom step c_z[4] c_nrows",
-            "run 0"});
-  EXPECT_EQ(lmp.equal("c_z[4]"), 0.0);
-  EXPECT_EQ(lmp.equal("c_z[1]"), 0.0);
-  bool touched = false;
-  for (int k = 0; k < 40 && !touched; k++) {
-    lmp.cmd("run 100 pre no post no");
-    if (lmp.equal("f_contact[1]") > 0.0) {
-      touched = true;
-      EXPECT_EQ(lmp.equal("c_z[4]"), 1.0);
-      EXPECT_DOUBLE_EQ(lmp.equal("c_z[1]"), 1.0);
-      EXPECT_EQ(lmp.equal("c_z[2]"), 0.0);
-      EXPECT_EQ(lmp.equal("c_z[3]"), 1.0);
-      EXPECT_EQ(lmp.equal("c_nrows"), 1.0);    // disk IDs 1: the one row is (1, 2)
+    Lammps lmp;
+    lmp.cmds(two_disks(1.0, 0.0));
+    lmp.cmds({"compute z all sphgran/coord contact", "compute cl all sphgran/contact/local contact",
+              "compute nrows all reduce sum c_cl[1] inputs local",
+              "thermo_style custom step c_z[4] c_nrows", "run 0"});
+    EXPECT_EQ(lmp.equal("c_z[4]"), 0.0);
+    EXPECT_EQ(lmp.equal("c_z[1]"), 0.0);
+    bool touched = false;
+    for (int k = 0; k < 40 && !touched; k++) {
+        lmp.cmd("run 100 pre no post no");
+        if (lmp.equal("f_contact[1]") > 0.0) {
+            touched = true;
+            EXPECT_EQ(lmp.equal("c_z[4]"), 1.0);
+            EXPECT_DOUBLE_EQ(lmp.equal("c_z[1]"), 1.0);
+            EXPECT_EQ(lmp.equal("c_z[2]"), 0.0);
+            EXPECT_EQ(lmp.equal("c_z[3]"), 1.0);
+            EXPECT_EQ(lmp.equal("c_nrows"), 1.0); // disk IDs 1: the one row is (1, 2)
+        }
     }
-  }
-  EXPECT_TRUE(touched);
+    EXPECT_TRUE(touched);
 }
 
 // A column of three disks held between two walls: the contact-network stress
@@ -840,42 +868,42 @@ TEST(Coordination, TwoTouchingDisks)
 // (Eq. 44) in equilibrium; the hold leaves a small vibration.
 TEST(Pressure, ColumnOfDisksBetweenWalls)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, "", 0.012));
-  const int rings = 4;
-  const double dp = ring_spacing(61, RADIUS), spacing = 60.0 / rings;
-  const double turn = std::fmod(90.0 - spacing / 2.0, spacing);
-  const double reach = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
-  const std::string rotate = " rotate " + std::to_string(turn) + " 0 0 1";
-  const double pitch = 2.0 * reach;    // disks touching face to face
-  lmp.cmds({"create_atoms 0 single 0 -" + std::to_string(pitch) + " 0 mol disk 1" + rotate,
-            "create_atoms 0 single 0 0 0 mol disk 2" + rotate,
-            "create_atoms 0 single 0 " + std::to_string(pitch) + " 0 mol disk 3" + rotate,
-            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
-            "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
-            "variable top equal " + std::to_string(pitch + reach) + "-v_travel",
-            "variable bottom equal -v_top", "fix walls all sphgran/wall ylo v_bottom yhi v_top",
-            "compute p all sphgran/pressure contact walls",
-            "compute z all sphgran/coord contact rattler 2 walls walls",
-            "fix avg all ave/time 1 2000 7000 c_p[*] f_walls[3] f_walls[4]", "run 7000"});
-  // two disk-disk and two disk-wall contacts hold the column (no rattlers at 2)
-  EXPECT_EQ(lmp.equal("c_z[4]"), 2.0);
-  EXPECT_EQ(lmp.equal("c_z[5]"), 2.0);
-  EXPECT_NEAR(lmp.equal("c_z[2]"), 8.0 / 3.0, 1e-12);
-  const double wall_yy = lmp.equal("f_avg[2]"), network_yy = lmp.equal("f_avg[6]");
-  const double force = 0.5 * (lmp.equal("f_avg[13]") + lmp.equal("f_avg[14]"));
-  const double top = lmp.equal("v_top");
-  const double area = 2.0 * top * 0.024;    // between the walls, across the box
-  EXPECT_NEAR(wall_yy, -force * 2.0 * top / area, 1e-9 * force * 2.0 * top / area);
-  EXPECT_LT(wall_yy, 0.0);
-  EXPECT_NEAR(network_yy / wall_yy, 1.0, 0.01);
-  // at rest the kinetic stress is small: network plus kinetic pressure is the wall's
-  EXPECT_LT(std::fabs(lmp.equal("f_avg[10]")), 1e-3 * std::fabs(wall_yy));
-  EXPECT_NEAR(lmp.equal("f_avg[12]") / lmp.equal("f_avg[4]"), 1.0, 0.01);
-  EXPECT_NEAR(lmp.equal("f_avg[1]"), 0.0, 1e-12);                  // no x walls
-  EXPECT_NEAR(lmp.equal("f_avg[5]"), 0.0, 1e-3 * std::fabs(network_yy));    // column stays straight
-  EXPECT_NEAR(lmp.equal("f_avg[4]"), -0.5 * wall_yy, 1e-12 * std::fabs(wall_yy));
-  ::testing::Test::RecordProperty("network_over_wall", as_text(network_yy / wall_yy));
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, "", 0.012));
+    const int rings = 4;
+    const double dp = ring_spacing(61, RADIUS), spacing = 60.0 / rings;
+    const double turn        = std::fmod(90.0 - spacing / 2.0, spacing);
+    const double reach       = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
+    const std::string rotate = " rotate " + std::to_string(turn) + " 0 0 1";
+    const double pitch       = 2.0 * reach; // disks touching face to face
+    lmp.cmds({"create_atoms 0 single 0 -" + std::to_string(pitch) + " 0 mol disk 1" + rotate,
+              "create_atoms 0 single 0 0 0 mol disk 2" + rotate,
+              "create_atoms 0 single 0 " + std::to_string(pitch) + " 0 mol disk 3" + rotate,
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+              "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
+              "variable top equal " + std::to_string(pitch + reach) + "-v_travel",
+              "variable bottom equal -v_top", "fix walls all sphgran/wall ylo v_bottom yhi v_top",
+              "compute p all sphgran/pressure contact walls",
+              "compute z all sphgran/coord contact rattler 2 walls walls",
+              "fix avg all ave/time 1 2000 7000 c_p[*] f_walls[3] f_walls[4]", "run 7000"});
+    // two disk-disk and two disk-wall contacts hold the column (no rattlers at 2)
+    EXPECT_EQ(lmp.equal("c_z[4]"), 2.0);
+    EXPECT_EQ(lmp.equal("c_z[5]"), 2.0);
+    EXPECT_NEAR(lmp.equal("c_z[2]"), 8.0 / 3.0, 1e-12);
+    const double wall_yy = lmp.equal("f_avg[2]"), network_yy = lmp.equal("f_avg[6]");
+    const double force = 0.5 * (lmp.equal("f_avg[13]") + lmp.equal("f_avg[14]"));
+    const double top   = lmp.equal("v_top");
+    const double area  = 2.0 * top * 0.024; // between the walls, across the box
+    EXPECT_NEAR(wall_yy, -force * 2.0 * top / area, 1e-9 * force * 2.0 * top / area);
+    EXPECT_LT(wall_yy, 0.0);
+    EXPECT_NEAR(network_yy / wall_yy, 1.0, 0.01);
+    // at rest the kinetic stress is small: network plus kinetic pressure is the wall's
+    EXPECT_LT(std::fabs(lmp.equal("f_avg[10]")), 1e-3 * std::fabs(wall_yy));
+    EXPECT_NEAR(lmp.equal("f_avg[12]") / lmp.equal("f_avg[4]"), 1.0, 0.01);
+    EXPECT_NEAR(lmp.equal("f_avg[1]"), 0.0, 1e-12);                        // no x walls
+    EXPECT_NEAR(lmp.equal("f_avg[5]"), 0.0, 1e-3 * std::fabs(network_yy)); // column stays straight
+    EXPECT_NEAR(lmp.equal("f_avg[4]"), -0.5 * wall_yy, 1e-12 * std::fabs(wall_yy));
+    ::testing::Test::RecordProperty("network_over_wall", as_text(network_yy / wall_yy));
 }
 
 // The same coordination count serves a DEM run: the touching pairs of
@@ -884,52 +912,55 @@ TEST(Pressure, ColumnOfDisksBetweenWalls)
 // ninth far away: the last two are the rattlers.
 TEST(Coordination, DemPairsFromPropertyLocal)
 {
-  Lammps lmp;
-  lmp.cmds({"units si", "dimension 2", "boundary f f p", "atom_style sphere", "comm_modify vel yes",
-            "region box block -10 10 -10 10 -1 1", "create_box 1 box", "create_atoms 1 single 0 0 0"});
-  for (int k = 0; k < 6; k++)
-    lmp.cmd("create_atoms 1 single " + std::to_string(1.99 * std::cos(k * M_PI / 3)) + " " +
-            std::to_string(1.99 * std::sin(k * M_PI / 3)) + " 0");
-  lmp.cmds({"create_atoms 1 single 3.98 0 0", "create_atoms 1 single 8 8 0",
-            "set type 1 diameter 2.0", "set type 1 density 1.0",
-            "pair_style granular", "pair_coeff * * hooke 1e3 0.5 tangential linear_nohistory 0 0",
-            "compute touching all property/local patom1 patom2 cutoff radius",
-            "compute z all sphgran/coord pairs c_touching", "thermo_style custom step c_z[1]",
-            "run 0"});
-  EXPECT_DOUBLE_EQ(lmp.equal("c_z[4]"), 13.0);    // 6 spokes, 6 around the rim, 1 hanging
-  EXPECT_NEAR(lmp.equal("c_z[1]"), 26.0 / 9.0, 1e-12);
-  EXPECT_NEAR(lmp.equal("c_z[3]"), 2.0 / 9.0, 1e-12);
-  EXPECT_NEAR(lmp.equal("c_z[2]"), 24.0 / 7.0, 1e-12);
+    Lammps lmp;
+    lmp.cmds({"units si", "dimension 2", "boundary f f p", "atom_style sphere",
+              "comm_modify vel yes", "region box block -10 10 -10 10 -1 1", "create_box 1 box",
+              "create_atoms 1 single 0 0 0"});
+    for (int k = 0; k < 6; k++)
+        lmp.cmd("create_atoms 1 single " + std::to_string(1.99 * std::cos(k * M_PI / 3)) + " " +
+                std::to_string(1.99 * std::sin(k * M_PI / 3)) + " 0");
+    lmp.cmds({"create_atoms 1 single 3.98 0 0", "create_atoms 1 single 8 8 0",
+              "set type 1 diameter 2.0", "set type 1 density 1.0", "pair_style granular",
+              "pair_coeff * * hooke 1e3 0.5 tangential linear_nohistory 0 0",
+              "compute touching all property/local patom1 patom2 cutoff radius",
+              "compute z all sphgran/coord pairs c_touching", "thermo_style custom step c_z[1]",
+              "run 0"});
+    EXPECT_DOUBLE_EQ(lmp.equal("c_z[4]"), 13.0); // 6 spokes, 6 around the rim, 1 hanging
+    EXPECT_NEAR(lmp.equal("c_z[1]"), 26.0 / 9.0, 1e-12);
+    EXPECT_NEAR(lmp.equal("c_z[3]"), 2.0 / 9.0, 1e-12);
+    EXPECT_NEAR(lmp.equal("c_z[2]"), 24.0 / 7.0, 1e-12);
 
-  // a granular wall touching the hanging disk: with rattler 2 its wall
-  // contact holds it; only the far disk is a rattler
-  lmp.cmds({"region right plane 4.975 0 0 -1 0 0",
-            "fix right all wall/gran/region granular hooke 1e3 0.5 tangential linear_nohistory 0 0 "
-            "region right contacts",
-            "variable walls atom f_right[1]",
-            "compute zw all sphgran/coord pairs c_touching rattler 2 walls v_walls",
-            "thermo_style custom step c_zw[1]", "run 0"});
-  EXPECT_EQ(lmp.equal("c_zw[5]"), 1.0);
-  EXPECT_NEAR(lmp.equal("c_zw[1]"), 2.0 * 14.0 / 9.0, 1e-12);
-  EXPECT_NEAR(lmp.equal("c_zw[3]"), 1.0 / 9.0, 1e-12);
-  EXPECT_NEAR(lmp.equal("c_zw[2]"), 2.0 * 14.0 / 8.0, 1e-12);
+    // a granular wall touching the hanging disk: with rattler 2 its wall
+    // contact holds it; only the far disk is a rattler
+    lmp.cmds(
+        {"region right plane 4.975 0 0 -1 0 0",
+         "fix right all wall/gran/region granular hooke 1e3 0.5 tangential linear_nohistory 0 0 "
+         "region right contacts",
+         "variable walls atom f_right[1]",
+         "compute zw all sphgran/coord pairs c_touching rattler 2 walls v_walls",
+         "thermo_style custom step c_zw[1]", "run 0"});
+    EXPECT_EQ(lmp.equal("c_zw[5]"), 1.0);
+    EXPECT_NEAR(lmp.equal("c_zw[1]"), 2.0 * 14.0 / 9.0, 1e-12);
+    EXPECT_NEAR(lmp.equal("c_zw[3]"), 1.0 / 9.0, 1e-12);
+    EXPECT_NEAR(lmp.equal("c_zw[2]"), 2.0 * 14.0 / 8.0, 1e-12);
 }
 
 // A disk gliding through a walled container without touching anything: no
 // wall or network stress, and the kinetic stress is -M v v / A exactly.
 TEST(Pressure, KineticStressOfAMovingDisk)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(19, ""));
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1", "velocity all set 3.0 -4.0 0",
-            "fix int all sphgran/integrate", "fix contact all sphgran/contact",
-            "fix walls all sphgran/wall xlo -0.015 xhi 0.015 ylo -0.01 yhi 0.01",
-            "compute p all sphgran/pressure contact walls", "thermo_style custom step c_p[9]", "run 10"});
-  const double mass = lmp.equal("mass(all)"), area = 0.03 * 0.02;
-  EXPECT_NEAR(lmp.equal("c_p[9]"), -mass * 9.0 / area, 1e-9 * mass * 9.0 / area);
-  EXPECT_NEAR(lmp.equal("c_p[10]"), -mass * 16.0 / area, 1e-9 * mass * 16.0 / area);
-  EXPECT_NEAR(lmp.equal("c_p[11]"), mass * 12.0 / area, 1e-9 * mass * 12.0 / area);
-  EXPECT_NEAR(lmp.equal("c_p[12]"), mass * 12.5 / area, 1e-9 * mass * 12.5 / area);
-  EXPECT_EQ(lmp.equal("c_p[4]"), 0.0);
-  EXPECT_EQ(lmp.equal("c_p[8]"), 0.0);
+    Lammps lmp;
+    lmp.cmds(disk_scene(19, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1", "velocity all set 3.0 -4.0 0",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+              "fix walls all sphgran/wall xlo -0.015 xhi 0.015 ylo -0.01 yhi 0.01",
+              "compute p all sphgran/pressure contact walls", "thermo_style custom step c_p[9]",
+              "run 10"});
+    const double mass = lmp.equal("mass(all)"), area = 0.03 * 0.02;
+    EXPECT_NEAR(lmp.equal("c_p[9]"), -mass * 9.0 / area, 1e-9 * mass * 9.0 / area);
+    EXPECT_NEAR(lmp.equal("c_p[10]"), -mass * 16.0 / area, 1e-9 * mass * 16.0 / area);
+    EXPECT_NEAR(lmp.equal("c_p[11]"), mass * 12.0 / area, 1e-9 * mass * 12.0 / area);
+    EXPECT_NEAR(lmp.equal("c_p[12]"), mass * 12.5 / area, 1e-9 * mass * 12.5 / area);
+    EXPECT_EQ(lmp.equal("c_p[4]"), 0.0);
+    EXPECT_EQ(lmp.equal("c_p[8]"), 0.0);
 }

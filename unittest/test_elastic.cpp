@@ -13,103 +13,107 @@ using namespace sphgran_test;
 namespace {
 
 constexpr double RADIUS = 3.026e-3;
-constexpr double RHO0 = 11340.0;
+constexpr double RHO0   = 11340.0;
 // the plane-strain P-wave speed of lead in this scheme: c^2 + 4 G / (3 rho0)
 const double P_WAVE_SPEED = std::sqrt(1190.0 * 1190.0 + 4.0 * 5.6e9 / (3.0 * RHO0));
 
 struct Momenta {
-  double px, py, lz;
+    double px, py, lz;
 };
 
 Momenta momenta(Lammps &lmp)
 {
-  const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
-  const auto vx = lmp.gather(Lammps::VX), vy = lmp.gather(Lammps::VY);
-  const auto mass = lmp.gather(Lammps::MASS);
-  Momenta m{0.0, 0.0, 0.0};
-  for (size_t i = 0; i < x.size(); i++) {
-    m.px += mass[i] * vx[i];
-    m.py += mass[i] * vy[i];
-    m.lz += mass[i] * (x[i] * vy[i] - y[i] * vx[i]);
-  }
-  return m;
+    const auto x = lmp.gather(Lammps::X), y = lmp.gather(Lammps::Y);
+    const auto vx = lmp.gather(Lammps::VX), vy = lmp.gather(Lammps::VY);
+    const auto mass = lmp.gather(Lammps::MASS);
+    Momenta m{0.0, 0.0, 0.0};
+    for (size_t i = 0; i < x.size(); i++) {
+        m.px += mass[i] * vx[i];
+        m.py += mass[i] * vy[i];
+        m.lz += mass[i] * (x[i] * vy[i] - y[i] * vx[i]);
+    }
+    return m;
 }
 
 double max_abs(const std::vector<double> &a)
 {
-  double m = 0.0;
-  for (double v : a) m = std::max(m, std::fabs(v));
-  return m;
+    double m = 0.0;
+    for (double v : a)
+        m = std::max(m, std::fabs(v));
+    return m;
 }
 
-}    // namespace
+} // namespace
 
 // A free disk in rigid translation and spin: momenta are conserved, and the
 // stress stays at the level of the centripetal load rho (omega R)^2 R / R.
 TEST(ElasticDisk, RigidTranslationAndRotationStayUnstressed)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, ""));
-  const double rim_speed = 0.5, omega = rim_speed / RADIUS;
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
-            "variable vx atom 0.5-" + std::to_string(omega) + "*y",
-            "variable vy atom -0.3+" + std::to_string(omega) + "*x",
-            "velocity all set v_vx v_vy NULL"});
-  lmp.cmd("run 0");
-  const Momenta before = momenta(lmp);
-  lmp.cmd("run 400");    // 4e-5 s: 1.5 turns... of the breathing mode, 1/50 of a turn
-  const Momenta after = momenta(lmp);
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, ""));
+    const double rim_speed = 0.5, omega = rim_speed / RADIUS;
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate",
+              "variable vx atom 0.5-" + std::to_string(omega) + "*y",
+              "variable vy atom -0.3+" + std::to_string(omega) + "*x",
+              "velocity all set v_vx v_vy NULL"});
+    lmp.cmd("run 0");
+    const Momenta before = momenta(lmp);
+    lmp.cmd("run 400"); // 4e-5 s: 1.5 turns... of the breathing mode, 1/50 of a turn
+    const Momenta after = momenta(lmp);
 
-  EXPECT_NEAR(after.px, before.px, 1e-13 * std::fabs(before.px));
-  EXPECT_NEAR(after.py, before.py, 1e-13 * std::fabs(before.py));
-  EXPECT_NEAR(after.lz, before.lz, 1e-6 * std::fabs(before.lz));
+    EXPECT_NEAR(after.px, before.px, 1e-13 * std::fabs(before.px));
+    EXPECT_NEAR(after.py, before.py, 1e-13 * std::fabs(before.py));
+    EXPECT_NEAR(after.lz, before.lz, 1e-6 * std::fabs(before.lz));
 
-  // the centripetal stress scale of a spinning disk
-  const double centripetal = RHO0 * rim_speed * rim_speed;
-  const double s_max = std::max({max_abs(lmp.gather(Lammps::SXX)), max_abs(lmp.gather(Lammps::SYY)),
-                                 max_abs(lmp.gather(Lammps::SXY))});
-  EXPECT_LT(s_max, 10.0 * centripetal);
-  const auto rho = lmp.gather(Lammps::RHO);
-  for (double r : rho) EXPECT_NEAR(r, RHO0, 1e-5 * RHO0);
-  ::testing::Test::RecordProperty("max_deviatoric_stress_Pa", as_text(s_max));
+    // the centripetal stress scale of a spinning disk
+    const double centripetal = RHO0 * rim_speed * rim_speed;
+    const double s_max =
+        std::max({max_abs(lmp.gather(Lammps::SXX)), max_abs(lmp.gather(Lammps::SYY)),
+                  max_abs(lmp.gather(Lammps::SXY))});
+    EXPECT_LT(s_max, 10.0 * centripetal);
+    const auto rho = lmp.gather(Lammps::RHO);
+    for (double r : rho)
+        EXPECT_NEAR(r, RHO0, 1e-5 * RHO0);
+    ::testing::Test::RecordProperty("max_deviatoric_stress_Pa", as_text(s_max));
 }
 
 // Without the gradient correction the surface particles of a spinning disk
 // see a spurious shear rate: this is why 'gradient corrected' is the default.
 TEST(ElasticDisk, PlainGradientStressesASpinningDisk)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, "gradient plain"));
-  const double rim_speed = 0.5, omega = rim_speed / RADIUS;
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
-            "variable vx atom -" + std::to_string(omega) + "*y",
-            "variable vy atom " + std::to_string(omega) + "*x", "velocity all set v_vx v_vy NULL",
-            "run 400"});
-  const double centripetal = RHO0 * rim_speed * rim_speed;
-  EXPECT_GT(max_abs(lmp.gather(Lammps::SXY)), 100.0 * centripetal);
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, "gradient plain"));
+    const double rim_speed = 0.5, omega = rim_speed / RADIUS;
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "variable vx atom -" + std::to_string(omega) + "*y",
+              "variable vy atom " + std::to_string(omega) + "*x", "velocity all set v_vx v_vy NULL",
+              "run 400"});
+    const double centripetal = RHO0 * rim_speed * rim_speed;
+    EXPECT_GT(max_abs(lmp.gather(Lammps::SXY)), 100.0 * centripetal);
 }
 
 // A disk set vibrating (breathing plus an elliptic mode), with artificial
 // viscosity off, keeps kinetic plus internal energy within 1% over 5 periods.
 TEST(ElasticDisk, VibratingDiskConservesEnergy)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, "viscosity off artificial_stress off xsph off"));
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
-            "variable vx atom 1.5*x/" + std::to_string(RADIUS),
-            "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
-            "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
-            "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie", "thermo_style custom step v_etot",
-            "run 0"});
-  const double e0 = lmp.equal("v_etot");
-  double worst = 0.0;
-  // the breathing period of this disk is about 64 steps of 1e-7 s
-  for (int k = 0; k < 40; k++) {
-    lmp.cmd("run 8 pre no post no");
-    worst = std::max(worst, std::fabs(lmp.equal("v_etot") - e0) / e0);
-  }
-  EXPECT_LT(worst, 0.01);
-  ::testing::Test::RecordProperty("energy_relative_deviation", as_text(worst));
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, "viscosity off artificial_stress off xsph off"));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "variable vx atom 1.5*x/" + std::to_string(RADIUS),
+              "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
+              "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
+              "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
+              "thermo_style custom step v_etot", "run 0"});
+    const double e0 = lmp.equal("v_etot");
+    double worst    = 0.0;
+    // the breathing period of this disk is about 64 steps of 1e-7 s
+    for (int k = 0; k < 40; k++) {
+        lmp.cmd("run 8 pre no post no");
+        worst = std::max(worst, std::fabs(lmp.equal("v_etot") - e0) / e0);
+    }
+    EXPECT_LT(worst, 0.01);
+    ::testing::Test::RecordProperty("energy_relative_deviation", as_text(worst));
 }
 
 namespace {
@@ -119,21 +123,21 @@ namespace {
 // periods (about 64 steps of 1e-7 s each), sampled every 8 steps
 double vibrating_disk_energy_deviation(const std::string &pair_options, int periods)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, pair_options));
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
-            "variable vx atom 1.5*x/" + std::to_string(RADIUS),
-            "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
-            "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
-            "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
-            "thermo_style custom step v_etot", "run 0"});
-  const double e0 = lmp.equal("v_etot");
-  double worst = 0.0;
-  for (int k = 0; k < 8 * periods; k++) {
-    lmp.cmd("run 8 pre no post no");
-    worst = std::max(worst, std::fabs(lmp.equal("v_etot") - e0) / e0);
-  }
-  return worst;
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, pair_options));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "variable vx atom 1.5*x/" + std::to_string(RADIUS),
+              "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
+              "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
+              "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
+              "thermo_style custom step v_etot", "run 0"});
+    const double e0 = lmp.equal("v_etot");
+    double worst    = 0.0;
+    for (int k = 0; k < 8 * periods; k++) {
+        lmp.cmd("run 8 pre no post no");
+        worst = std::max(worst, std::fabs(lmp.equal("v_etot") - e0) / e0);
+    }
+    return worst;
 }
 
 // relative change of the total angular momentum of a free disk of
@@ -143,20 +147,21 @@ double vibrating_disk_energy_deviation(const std::string &pair_options, int peri
 double spinning_disk_angular_momentum_change(int particles, const std::string &pair_options,
                                              int steps)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(particles, pair_options));
-  const double omega = 2.0 / RADIUS;
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
-            "variable vx atom 1.5*x/" + std::to_string(RADIUS) + "-" + std::to_string(omega) + "*y",
-            "variable vy atom 0.5*y/" + std::to_string(RADIUS) + "+" + std::to_string(omega) + "*x",
-            "velocity all set v_vx v_vy NULL", "run 0"});
-  const Momenta before = momenta(lmp);
-  lmp.cmd("run " + std::to_string(steps));
-  const Momenta after = momenta(lmp);
-  return (after.lz - before.lz) / before.lz;
+    Lammps lmp;
+    lmp.cmds(disk_scene(particles, pair_options));
+    const double omega = 2.0 / RADIUS;
+    lmp.cmds(
+        {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
+         "variable vx atom 1.5*x/" + std::to_string(RADIUS) + "-" + std::to_string(omega) + "*y",
+         "variable vy atom 0.5*y/" + std::to_string(RADIUS) + "+" + std::to_string(omega) + "*x",
+         "velocity all set v_vx v_vy NULL", "run 0"});
+    const Momenta before = momenta(lmp);
+    lmp.cmd("run " + std::to_string(steps));
+    const Momenta after = momenta(lmp);
+    return (after.lz - before.lz) / before.lz;
 }
 
-}    // namespace
+} // namespace
 
 // momentum corrected (Bonet & Lok 1999): the stress terms
 // sigma_i B_i^-1 + sigma_j B_j^-1 exert no couple because B is the very
@@ -171,21 +176,22 @@ double spinning_disk_angular_momentum_change(int particles, const std::string &p
 // corrected form's change is recorded (2e-6 at 61 particles).
 TEST(ElasticDisk, CorrectedMomentumConservesAngularMomentum)
 {
-  for (int particles : {61, 127}) {
-    const double corrected =
-        spinning_disk_angular_momentum_change(particles, "momentum corrected xsph off", 10000);
-    const double paper =
-        spinning_disk_angular_momentum_change(particles, "momentum paper xsph off", 10000);
-    const double with_xsph =
-        spinning_disk_angular_momentum_change(particles, "momentum corrected", 10000);
-    EXPECT_LT(std::fabs(corrected), 1e-8) << particles;
-    EXPECT_GT(std::fabs(paper), 1e-6) << particles;
-    const std::string tag = std::to_string(particles);
-    ::testing::Test::RecordProperty("angular_momentum_change_corrected_" + tag, as_text(corrected));
-    ::testing::Test::RecordProperty("angular_momentum_change_paper_" + tag, as_text(paper));
-    ::testing::Test::RecordProperty("angular_momentum_change_corrected_xsph_" + tag,
-                                    as_text(with_xsph));
-  }
+    for (int particles : {61, 127}) {
+        const double corrected =
+            spinning_disk_angular_momentum_change(particles, "momentum corrected xsph off", 10000);
+        const double paper =
+            spinning_disk_angular_momentum_change(particles, "momentum paper xsph off", 10000);
+        const double with_xsph =
+            spinning_disk_angular_momentum_change(particles, "momentum corrected", 10000);
+        EXPECT_LT(std::fabs(corrected), 1e-8) << particles;
+        EXPECT_GT(std::fabs(paper), 1e-6) << particles;
+        const std::string tag = std::to_string(particles);
+        ::testing::Test::RecordProperty("angular_momentum_change_corrected_" + tag,
+                                        as_text(corrected));
+        ::testing::Test::RecordProperty("angular_momentum_change_paper_" + tag, as_text(paper));
+        ::testing::Test::RecordProperty("angular_momentum_change_corrected_xsph_" + tag,
+                                        as_text(with_xsph));
+    }
 }
 
 // The corrected form books the stress power sigma : L / rho with the state
@@ -199,60 +205,69 @@ TEST(ElasticDisk, CorrectedMomentumConservesAngularMomentum)
 // is recorded beside it.
 TEST(ElasticDisk, CorrectedMomentumConservesEnergyOverThirtyPeriods)
 {
-  const double plain = vibrating_disk_energy_deviation(
-      "viscosity off artificial_stress off momentum corrected artificial_stress_work yes", 30);
-  const double with_as = vibrating_disk_energy_deviation(
-      "viscosity off momentum corrected artificial_stress_work yes", 30);
-  EXPECT_LT(plain, 0.005);
-  EXPECT_LT(with_as, 0.01);
-  const double paper = vibrating_disk_energy_deviation(
-      "viscosity off momentum paper artificial_stress_work no", 30);
-  ::testing::Test::RecordProperty("energy_deviation_30_periods", as_text(plain));
-  ::testing::Test::RecordProperty("energy_deviation_30_periods_artificial_stress", as_text(with_as));
-  ::testing::Test::RecordProperty("energy_deviation_30_periods_paper_artificial_stress",
-                                  as_text(paper));
+    const double plain = vibrating_disk_energy_deviation(
+        "viscosity off artificial_stress off momentum corrected artificial_stress_work yes", 30);
+    const double with_as = vibrating_disk_energy_deviation(
+        "viscosity off momentum corrected artificial_stress_work yes", 30);
+    EXPECT_LT(plain, 0.005);
+    EXPECT_LT(with_as, 0.01);
+    const double paper = vibrating_disk_energy_deviation(
+        "viscosity off momentum paper artificial_stress_work no", 30);
+    ::testing::Test::RecordProperty("energy_deviation_30_periods", as_text(plain));
+    ::testing::Test::RecordProperty("energy_deviation_30_periods_artificial_stress",
+                                    as_text(with_as));
+    ::testing::Test::RecordProperty("energy_deviation_30_periods_paper_artificial_stress",
+                                    as_text(paper));
 }
 
 // A standing compressive wave in a body periodic in x and y (uniaxial strain)
 // oscillates at c_P k; its period gives the signal speed within 3%.
 TEST(ElasticBody, PWaveSpeedInAPeriodicStrip)
 {
-  const double dp = 5.0e-4, length = 40 * dp;
-  Lammps lmp;
-  lmp.cmds({"units si", "dimension 2", "boundary p p p", "atom_style sphgran",
-            "lattice sq " + std::to_string(dp),
-            "region box block 0 " + std::to_string(length) + " 0 " + std::to_string(6 * dp) +
-                " -2.5e-4 2.5e-4 units box",
-            "create_box 1 box", "create_atoms 1 box", "set group all mol 1",
-            "set group all mass " + std::to_string(RHO0 * dp * dp),
-            "pair_style sphgran/elastic viscosity off artificial_stress off xsph off",
-            "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
-                std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
-            "neighbor " + std::to_string(0.3 * dp) + " bin", "timestep 2e-8",
-            "fix int all sphgran/integrate",
-            "variable vx atom 0.1*sin(2*PI*x/" + std::to_string(length) + ")",
-            "velocity all set v_vx 0 NULL", "compute ke all ke", "thermo_style custom step c_ke",
-            "run 0"});
-  // kinetic energy ~ cos^2(omega t): its minima are half a period apart
-  const double period_estimate = length / P_WAVE_SPEED;
-  const int steps = static_cast<int>(1.2 * period_estimate / 2e-8);
-  std::vector<double> ke;
-  for (int k = 0; k < steps; k++) {
-    lmp.cmd("run 1 pre no post no");
-    ke.push_back(lmp.equal("c_ke"));
-  }
-  std::vector<double> minima;    // times of the minima, by parabolic interpolation
-  for (size_t k = 1; k + 1 < ke.size(); k++)
-    if (ke[k] < ke[k - 1] && ke[k] <= ke[k + 1]) {
-      const double denom = ke[k - 1] - 2 * ke[k] + ke[k + 1];
-      const double shift = denom > 0 ? 0.5 * (ke[k - 1] - ke[k + 1]) / denom : 0.0;
-      minima.push_back((k + 1 + shift) * 2e-8);
+    const double dp = 5.0e-4, length = 40 * dp;
+    Lammps lmp;
+    lmp.cmds({"units si",
+              "dimension 2",
+              "boundary p p p",
+              "atom_style sphgran",
+              "lattice sq " + std::to_string(dp),
+              "region box block 0 " + std::to_string(length) + " 0 " + std::to_string(6 * dp) +
+                  " -2.5e-4 2.5e-4 units box",
+              "create_box 1 box",
+              "create_atoms 1 box",
+              "set group all mol 1",
+              "set group all mass " + std::to_string(RHO0 * dp * dp),
+              "pair_style sphgran/elastic viscosity off artificial_stress off xsph off",
+              "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
+                  std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
+              "neighbor " + std::to_string(0.3 * dp) + " bin",
+              "timestep 2e-8",
+              "fix int all sphgran/integrate",
+              "variable vx atom 0.1*sin(2*PI*x/" + std::to_string(length) + ")",
+              "velocity all set v_vx 0 NULL",
+              "compute ke all ke",
+              "thermo_style custom step c_ke",
+              "run 0"});
+    // kinetic energy ~ cos^2(omega t): its minima are half a period apart
+    const double period_estimate = length / P_WAVE_SPEED;
+    const int steps              = static_cast<int>(1.2 * period_estimate / 2e-8);
+    std::vector<double> ke;
+    for (int k = 0; k < steps; k++) {
+        lmp.cmd("run 1 pre no post no");
+        ke.push_back(lmp.equal("c_ke"));
     }
-  ASSERT_GE(minima.size(), 2u);
-  const double period = 2.0 * (minima[1] - minima[0]);
-  const double speed = length / period;
-  EXPECT_NEAR(speed, P_WAVE_SPEED, 0.03 * P_WAVE_SPEED);
-  ::testing::Test::RecordProperty("p_wave_speed", as_text(speed));
+    std::vector<double> minima; // times of the minima, by parabolic interpolation
+    for (size_t k = 1; k + 1 < ke.size(); k++)
+        if (ke[k] < ke[k - 1] && ke[k] <= ke[k + 1]) {
+            const double denom = ke[k - 1] - 2 * ke[k] + ke[k + 1];
+            const double shift = denom > 0 ? 0.5 * (ke[k - 1] - ke[k + 1]) / denom : 0.0;
+            minima.push_back((k + 1 + shift) * 2e-8);
+        }
+    ASSERT_GE(minima.size(), 2u);
+    const double period = 2.0 * (minima[1] - minima[0]);
+    const double speed  = length / period;
+    EXPECT_NEAR(speed, P_WAVE_SPEED, 0.03 * P_WAVE_SPEED);
+    ::testing::Test::RecordProperty("p_wave_speed", as_text(speed));
 }
 
 // Tensile instability: a free lead strip stretched at 400 m/s from its ends
@@ -261,30 +276,39 @@ TEST(ElasticBody, PWaveSpeedInAPeriodicStrip)
 // clusters of particles closer than 1.5 dp.
 TEST(ElasticBody, ArtificialStressPreventsTensileFragmentation)
 {
-  auto fragments = [](const std::string &artificial_stress) {
-    const double dp = 5.0e-4;
-    Lammps lmp;
-    lmp.cmds({"units si", "dimension 2", "boundary f f p", "atom_style sphgran",
-              "lattice sq " + std::to_string(dp),
-              "region box block -0.03 0.03 -0.01 0.01 -2.5e-4 2.5e-4 units box",
-              "create_box 1 box", "region strip block -0.01 0.01 0 0.003 -2.5e-4 2.5e-4 units box",
-              "create_atoms 1 region strip", "set group all mol 1",
-              "set group all mass " + std::to_string(RHO0 * dp * dp),
-              "pair_style sphgran/elastic artificial_stress " + artificial_stress,
-              "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
-                  std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
-              "neighbor 1.5e-4 bin", "comm_modify cutoff 0.003", "timestep 5e-8",
-              "fix int all sphgran/integrate", "variable vx atom 400*x/0.01",
-              "velocity all set v_vx 0 NULL",
-              "compute clusters all cluster/atom " + std::to_string(1.5 * dp),
-              "compute fragments all chunk/atom c_clusters compress yes",
-              "thermo_style custom step c_fragments", "run 2000"});
-    return lmp.equal("c_fragments");
-  };
-  const double without = fragments("off"), with = fragments("0.3 4");
-  EXPECT_GT(without, 1.0);
-  EXPECT_EQ(with, 1.0);
-  ::testing::Test::RecordProperty("fragments_without_artificial_stress", as_text(without));
+    auto fragments = [](const std::string &artificial_stress) {
+        const double dp = 5.0e-4;
+        Lammps lmp;
+        lmp.cmds({"units si",
+                  "dimension 2",
+                  "boundary f f p",
+                  "atom_style sphgran",
+                  "lattice sq " + std::to_string(dp),
+                  "region box block -0.03 0.03 -0.01 0.01 -2.5e-4 2.5e-4 units box",
+                  "create_box 1 box",
+                  "region strip block -0.01 0.01 0 0.003 -2.5e-4 2.5e-4 units box",
+                  "create_atoms 1 region strip",
+                  "set group all mol 1",
+                  "set group all mass " + std::to_string(RHO0 * dp * dp),
+                  "pair_style sphgran/elastic artificial_stress " + artificial_stress,
+                  "pair_coeff 1 1 " + source_dir() + "/potentials/lead.sphgran h " +
+                      std::to_string(1.5 * dp) + " dp " + std::to_string(dp),
+                  "neighbor 1.5e-4 bin",
+                  "comm_modify cutoff 0.003",
+                  "timestep 5e-8",
+                  "fix int all sphgran/integrate",
+                  "variable vx atom 400*x/0.01",
+                  "velocity all set v_vx 0 NULL",
+                  "compute clusters all cluster/atom " + std::to_string(1.5 * dp),
+                  "compute fragments all chunk/atom c_clusters compress yes",
+                  "thermo_style custom step c_fragments",
+                  "run 2000"});
+        return lmp.equal("c_fragments");
+    };
+    const double without = fragments("off"), with = fragments("0.3 4");
+    EXPECT_GT(without, 1.0);
+    EXPECT_EQ(with, 1.0);
+    ::testing::Test::RecordProperty("fragments_without_artificial_stress", as_text(without));
 }
 
 // A clamp: particles outside the integrating group do not move, but their
@@ -292,29 +316,29 @@ TEST(ElasticBody, ArtificialStressPreventsTensileFragmentation)
 // stress stays zero makes a cantilever's root soft; examples/oscillating-plate).
 TEST(ElasticBody, ClampOutsideTheGroupCarriesStress)
 {
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, ""));
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-            "region left block INF -1e-3 INF INF INF INF", "group clamp region left",
-            "group body subtract all clamp", "fix int body sphgran/integrate",
-            "velocity body set -1.0 0 0", "run 100"});
-  const auto x = lmp.gather(Lammps::X), rho = lmp.gather(Lammps::RHO);
-  const auto sxx = lmp.gather(Lammps::SXX);
-  double clamp_strain = 0.0, clamp_stress = 0.0;
-  int nclamp = 0;
-  for (size_t i = 0; i < x.size(); i++) {
-    if (x[i] >= -1e-3) continue;
-    nclamp++;
-    clamp_strain = std::max(clamp_strain, std::fabs(rho[i] / RHO0 - 1.0));
-    clamp_stress = std::max(clamp_stress, std::fabs(sxx[i]));
-  }
-  ASSERT_GT(nclamp, 0);
-  // 100 steps of 1e-7 s at 1 m/s against lead: strains of order v / c = 1e-3
-  // at the interface, the deviatoric stress of order G v / c = 5 MPa
-  EXPECT_GT(clamp_strain, 1e-5);
-  EXPECT_GT(clamp_stress, 1e5);
-  ::testing::Test::RecordProperty("clamp_largest_strain", as_text(clamp_strain));
-  ::testing::Test::RecordProperty("clamp_largest_sxx", as_text(clamp_stress));
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "region left block INF -1e-3 INF INF INF INF", "group clamp region left",
+              "group body subtract all clamp", "fix int body sphgran/integrate",
+              "velocity body set -1.0 0 0", "run 100"});
+    const auto x = lmp.gather(Lammps::X), rho = lmp.gather(Lammps::RHO);
+    const auto sxx      = lmp.gather(Lammps::SXX);
+    double clamp_strain = 0.0, clamp_stress = 0.0;
+    int nclamp = 0;
+    for (size_t i = 0; i < x.size(); i++) {
+        if (x[i] >= -1e-3) continue;
+        nclamp++;
+        clamp_strain = std::max(clamp_strain, std::fabs(rho[i] / RHO0 - 1.0));
+        clamp_stress = std::max(clamp_stress, std::fabs(sxx[i]));
+    }
+    ASSERT_GT(nclamp, 0);
+    // 100 steps of 1e-7 s at 1 m/s against lead: strains of order v / c = 1e-3
+    // at the interface, the deviatoric stress of order G v / c = 5 MPa
+    EXPECT_GT(clamp_strain, 1e-5);
+    EXPECT_GT(clamp_stress, 1e5);
+    ::testing::Test::RecordProperty("clamp_largest_strain", as_text(clamp_strain));
+    ::testing::Test::RecordProperty("clamp_largest_sxx", as_text(clamp_stress));
 }
 
 // compute sphgran/stress/atom against the paper's equation of state written
@@ -325,39 +349,41 @@ TEST(ElasticBody, ClampOutsideTheGroupCarriesStress)
 // every particle has its own density, energy and deviatoric stress.
 TEST(StressAtom, TotalStressAndPressureOfEachParticle)
 {
-  const double c = 1190.0, S = 1.8, Gamma = 2.0;
-  const double a0 = RHO0 * c * c, b0 = a0 * (1.0 + 2.0 * (S - 1.0)),
-               c0 = a0 * (2.0 * (S - 1.0) + 3.0 * (S - 1.0) * (S - 1.0));
-  auto eos_pressure = [&](double rho, double e) {
-    const double eta = rho / RHO0 - 1.0;
-    const double hugoniot = eta > 0.0 ? a0 * eta + b0 * eta * eta + c0 * eta * eta * eta : a0 * eta;
-    return (1.0 - 0.5 * Gamma * eta) * hugoniot + Gamma * rho * e;
-  };
-  Lammps lmp;
-  lmp.cmds(disk_scene(61, ""));
-  lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "fix int all sphgran/integrate",
-            "set group all sph/rho " + std::to_string(1.01 * RHO0), "set group all sph/e 500",
-            "compute s all sphgran/stress/atom", "compute most all reduce max c_s[4]",
-            "compute least all reduce min c_s[4]", "run 0"});
-  const double uniform = eos_pressure(1.01 * RHO0, 500.0);
-  EXPECT_NEAR(lmp.equal("c_most"), uniform, 1e-12 * uniform);
-  EXPECT_NEAR(lmp.equal("c_least"), uniform, 1e-12 * uniform);
+    const double c = 1190.0, S = 1.8, Gamma = 2.0;
+    const double a0 = RHO0 * c * c, b0 = a0 * (1.0 + 2.0 * (S - 1.0)),
+                 c0   = a0 * (2.0 * (S - 1.0) + 3.0 * (S - 1.0) * (S - 1.0));
+    auto eos_pressure = [&](double rho, double e) {
+        const double eta      = rho / RHO0 - 1.0;
+        const double hugoniot = eta > 0.0 ? a0 * eta + b0 * eta * eta + c0 * eta * eta * eta
+                                          : a0 * eta;
+        return (1.0 - 0.5 * Gamma * eta) * hugoniot + Gamma * rho * e;
+    };
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate",
+              "set group all sph/rho " + std::to_string(1.01 * RHO0), "set group all sph/e 500",
+              "compute s all sphgran/stress/atom", "compute most all reduce max c_s[4]",
+              "compute least all reduce min c_s[4]", "run 0"});
+    const double uniform = eos_pressure(1.01 * RHO0, 500.0);
+    EXPECT_NEAR(lmp.equal("c_most"), uniform, 1e-12 * uniform);
+    EXPECT_NEAR(lmp.equal("c_least"), uniform, 1e-12 * uniform);
 
-  lmp.cmds({"variable shear atom 100*y", "velocity all set v_shear 0 NULL", "run 50"});
-  auto *compute = lmp.lmp->modify->get_compute_by_id("s");
-  compute->compute_peratom();
-  const auto *atom = lmp.lmp->atom;
-  double largest_shear = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double p = eos_pressure(atom->rho[i], atom->esph[i]);
-    const double *s = atom->smd_stress[i];
-    const double *sigma = compute->array_atom[i];
-    const double scale = std::fabs(p) + std::fabs(s[0]) + std::fabs(s[1]) + std::fabs(s[2]);
-    EXPECT_NEAR(sigma[3], p, 1e-12 * scale);
-    EXPECT_NEAR(sigma[0], s[0] - p, 1e-12 * scale);
-    EXPECT_NEAR(sigma[1], s[1] - p, 1e-12 * scale);
-    EXPECT_NEAR(sigma[2], s[2], 1e-12 * scale);
-    largest_shear = std::max(largest_shear, std::fabs(s[2]));
-  }
-  EXPECT_GT(largest_shear, 1e5);    // the shear did stress the disk
+    lmp.cmds({"variable shear atom 100*y", "velocity all set v_shear 0 NULL", "run 50"});
+    auto *compute = lmp.lmp->modify->get_compute_by_id("s");
+    compute->compute_peratom();
+    const auto *atom     = lmp.lmp->atom;
+    double largest_shear = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) {
+        const double p      = eos_pressure(atom->rho[i], atom->esph[i]);
+        const double *s     = atom->smd_stress[i];
+        const double *sigma = compute->array_atom[i];
+        const double scale  = std::fabs(p) + std::fabs(s[0]) + std::fabs(s[1]) + std::fabs(s[2]);
+        EXPECT_NEAR(sigma[3], p, 1e-12 * scale);
+        EXPECT_NEAR(sigma[0], s[0] - p, 1e-12 * scale);
+        EXPECT_NEAR(sigma[1], s[1] - p, 1e-12 * scale);
+        EXPECT_NEAR(sigma[2], s[2], 1e-12 * scale);
+        largest_shear = std::max(largest_shear, std::fabs(s[2]));
+    }
+    EXPECT_GT(largest_shear, 1e5); // the shear did stress the disk
 }

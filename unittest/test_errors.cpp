@@ -9,204 +9,235 @@ const std::string lead = source_dir() + "/potentials/lead.sphgran";
 
 std::vector<std::string> box_only(const std::string &dimension = "2")
 {
-  return {"units si", "dimension " + dimension, "boundary f f p", "atom_style sphgran",
-          "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box"};
+    return {"units si",
+            "dimension " + dimension,
+            "boundary f f p",
+            "atom_style sphgran",
+            "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3",
+            "create_box 1 box"};
 }
 
 std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string> &b)
 {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
 }
 
 std::vector<std::string> one_disk(const std::string &pair_options = "")
 {
-  auto scene = disk_scene(61, pair_options, 0.01);
-  scene.push_back("create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1");
-  return scene;
+    auto scene = disk_scene(61, pair_options, 0.01);
+    scene.push_back("create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1");
+    return scene;
 }
 
-}    // namespace
+} // namespace
 
 TEST(BadInput, PairStyleKeywords)
 {
-  const auto setup = box_only();
-  expect_error(setup, "pair_style sphgran/elastic frobnicate 1", "Unknown pair style sphgran/elastic keyword: frobnicate");
-  expect_error(setup, "pair_style sphgran/elastic viscosity 1", "keyword viscosity needs .off. or 2 value");
-  expect_error(setup, "pair_style sphgran/elastic viscosity -1 1", "alpha and beta must be >= 0");
-  expect_error(setup, "pair_style sphgran/elastic artificial_stress 0 4", "epsilon and n must be > 0");
-  expect_error(setup, "pair_style sphgran/elastic xsph 2", "xsph epsilon must be in \\(0, 1\\]");
-  expect_error(setup, "pair_style sphgran/elastic gradient sideways", "gradient must be 'corrected' or 'plain'");
-  expect_error(setup, "pair_style sphgran/elastic viscosity one 1", "Expected floating point");
-  expect_error(setup, "pair_style sphgran/elastic momentum exact", "momentum must be 'corrected' or 'paper'");
-  expect_error(setup, "pair_style sphgran/elastic momentum corrected gradient plain",
-               "momentum corrected needs gradient corrected");
-  expect_error(setup, "pair_style sphgran/elastic artificial_stress_work", "needs yes or no");
-  expect_error(setup, "pair_style sphgran/elastic artificial_stress_work maybe", "Expected boolean");
+    const auto setup = box_only();
+    expect_error(setup, "pair_style sphgran/elastic frobnicate 1",
+                 "Unknown pair style sphgran/elastic keyword: frobnicate");
+    expect_error(setup, "pair_style sphgran/elastic viscosity 1",
+                 "keyword viscosity needs .off. or 2 value");
+    expect_error(setup, "pair_style sphgran/elastic viscosity -1 1", "alpha and beta must be >= 0");
+    expect_error(setup, "pair_style sphgran/elastic artificial_stress 0 4",
+                 "epsilon and n must be > 0");
+    expect_error(setup, "pair_style sphgran/elastic xsph 2", "xsph epsilon must be in \\(0, 1\\]");
+    expect_error(setup, "pair_style sphgran/elastic gradient sideways",
+                 "gradient must be 'corrected' or 'plain'");
+    expect_error(setup, "pair_style sphgran/elastic viscosity one 1", "Expected floating point");
+    expect_error(setup, "pair_style sphgran/elastic momentum exact",
+                 "momentum must be 'corrected' or 'paper'");
+    expect_error(setup, "pair_style sphgran/elastic momentum corrected gradient plain",
+                 "momentum corrected needs gradient corrected");
+    expect_error(setup, "pair_style sphgran/elastic artificial_stress_work", "needs yes or no");
+    expect_error(setup, "pair_style sphgran/elastic artificial_stress_work maybe",
+                 "Expected boolean");
 }
 
 TEST(BadInput, PairCoeff)
 {
-  const auto setup = with(box_only(), {"pair_style sphgran/elastic"});
-  expect_error(setup, "pair_coeff 1 1", "Incorrect args for pair coefficients");
-  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3", "h and particle spacing dp");
-  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp", "key dp has no value");
-  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4 colour 3", "Unknown pair_coeff sphgran/elastic key colour");
-  expect_error(setup, "pair_coeff 1 1 /no/such/lead.sphgran h 1e-3 dp 6e-4", "[Cc]annot open");
-  expect_error(setup, "pair_coeff 1 1 inline rho0 11340 c 1190 h 1e-3 dp 6e-4", "material value S is missing");
-  expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4 rho0 -1", "need rho0 > 0");
-  expect_error(setup, "pair_coeff 2 2 " + lead + " h 1e-3 dp 6e-4", "Numeric index 2 is out of bounds");
+    const auto setup = with(box_only(), {"pair_style sphgran/elastic"});
+    expect_error(setup, "pair_coeff 1 1", "Incorrect args for pair coefficients");
+    expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3", "h and particle spacing dp");
+    expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp", "key dp has no value");
+    expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4 colour 3",
+                 "Unknown pair_coeff sphgran/elastic key colour");
+    expect_error(setup, "pair_coeff 1 1 /no/such/lead.sphgran h 1e-3 dp 6e-4", "[Cc]annot open");
+    expect_error(setup, "pair_coeff 1 1 inline rho0 11340 c 1190 h 1e-3 dp 6e-4",
+                 "material value S is missing");
+    expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4 rho0 -1", "need rho0 > 0");
+    expect_error(setup, "pair_coeff 2 2 " + lead + " h 1e-3 dp 6e-4",
+                 "Numeric index 2 is out of bounds");
 }
 
 TEST(BadInput, OnlyTwoDimensions)
 {
-  auto scene = one_disk();
-  scene[1] = "dimension 3";
-  scene[2] = "boundary f f f";
-  scene.push_back("fix int all sphgran/integrate");
-  expect_error(scene, "run 0", "two-dimensional");
+    auto scene = one_disk();
+    scene[1]   = "dimension 3";
+    scene[2]   = "boundary f f f";
+    scene.push_back("fix int all sphgran/integrate");
+    expect_error(scene, "run 0", "two-dimensional");
 }
 
 TEST(BadInput, StylesUsedTogetherWrongly)
 {
-  expect_error(one_disk(), "run 0", "needs fix sphgran/integrate");
-  auto scene = one_disk();
-  scene.push_back("pair_style zero 1e-3");
-  scene.push_back("pair_coeff * *");
-  scene.push_back("fix int all sphgran/integrate");
-  expect_error(scene, "run 0", "requires pair_style sphgran/elastic");
-  expect_error({"units si", "dimension 2", "atom_style atomic",
-                "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box",
-                "pair_style sphgran/elastic",
-                "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4", "create_atoms 1 single 0 0 0",
-                "mass 1 1.0", "fix int all nve"},
-               "run 0", "requires atom_style sphgran");
+    expect_error(one_disk(), "run 0", "needs fix sphgran/integrate");
+    auto scene = one_disk();
+    scene.push_back("pair_style zero 1e-3");
+    scene.push_back("pair_coeff * *");
+    scene.push_back("fix int all sphgran/integrate");
+    expect_error(scene, "run 0", "requires pair_style sphgran/elastic");
+    expect_error({"units si", "dimension 2", "atom_style atomic",
+                  "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box",
+                  "pair_style sphgran/elastic", "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4",
+                  "create_atoms 1 single 0 0 0", "mass 1 1.0", "fix int all nve"},
+                 "run 0", "requires atom_style sphgran");
 }
 
 TEST(BadInput, ParticlesWithoutADisk)
 {
-  auto scene = one_disk();
-  scene.push_back("set atom 5 mol 0");
-  scene.push_back("fix int all sphgran/integrate");
-  expect_error(scene, "run 0", "1 particles have no molecule ID");
+    auto scene = one_disk();
+    scene.push_back("set atom 5 mol 0");
+    scene.push_back("fix int all sphgran/integrate");
+    expect_error(scene, "run 0", "1 particles have no molecule ID");
 }
 
 TEST(BadInput, TimeStepAboveTheStableLimit)
 {
-  auto scene = one_disk();
-  scene.push_back("fix int all sphgran/integrate");
-  scene.push_back("timestep 1e-6");    // h / c_P = 7e-7 s
-  expect_error(scene, "run 10", "time step 1e-06 s is above the stable limit");
+    auto scene = one_disk();
+    scene.push_back("fix int all sphgran/integrate");
+    scene.push_back("timestep 1e-6"); // h / c_P = 7e-7 s
+    expect_error(scene, "run 10", "time step 1e-06 s is above the stable limit");
 }
 
 TEST(BadInput, RunawayStopsWithAMessage)
 {
-  // a disk imploding at 1 km/s compresses by half within a few steps
-  auto scene = one_disk();
-  scene.insert(scene.end(), {"fix int all sphgran/integrate check 1",
-                             "variable vx atom -1000*x/3.026e-3", "variable vy atom -1000*y/3.026e-3",
-                             "velocity all set v_vx v_vy NULL", "timestep 2e-8"});
-  expect_error(scene, "run 200", "runaway at step|non-finite");
+    // a disk imploding at 1 km/s compresses by half within a few steps
+    auto scene = one_disk();
+    scene.insert(scene.end(),
+                 {"fix int all sphgran/integrate check 1", "variable vx atom -1000*x/3.026e-3",
+                  "variable vy atom -1000*y/3.026e-3", "velocity all set v_vx v_vy NULL",
+                  "timestep 2e-8"});
+    expect_error(scene, "run 200", "runaway at step|non-finite");
 }
 
 TEST(BadInput, FixKeywords)
 {
-  const auto scene = one_disk();
-  expect_error(scene, "fix int all sphgran/integrate cfl 2", "cfl must be in \\(0, 1\\]");
-  expect_error(scene, "fix int all sphgran/integrate check 0", "check must be >= 1");
-  expect_error(scene, "fix int all sphgran/integrate cfl", "keyword cfl needs a value");
-  expect_error(scene, "fix int all sphgran/integrate colour 1", "Unknown fix sphgran/integrate keyword: colour");
-  expect_error(with(scene, {"group one id 1", "group rest subtract all one",
-                            "fix int1 one sphgran/integrate", "fix int2 rest sphgran/integrate"}),
-               "run 0", "sphgran/integrate: use one of them");
+    const auto scene = one_disk();
+    expect_error(scene, "fix int all sphgran/integrate cfl 2", "cfl must be in \\(0, 1\\]");
+    expect_error(scene, "fix int all sphgran/integrate check 0", "check must be >= 1");
+    expect_error(scene, "fix int all sphgran/integrate cfl", "keyword cfl needs a value");
+    expect_error(scene, "fix int all sphgran/integrate colour 1",
+                 "Unknown fix sphgran/integrate keyword: colour");
+    expect_error(with(scene, {"group one id 1", "group rest subtract all one",
+                              "fix int1 one sphgran/integrate", "fix int2 rest sphgran/integrate"}),
+                 "run 0", "sphgran/integrate: use one of them");
 }
 
 TEST(BadInput, ContactWallAndCyclic)
 {
-  auto scene = one_disk();
-  scene.push_back("fix int all sphgran/integrate");
-  expect_error(scene, "fix c all sphgran/contact threshold 1.5", "threshold must be in \\(0, 1\\)");
-  expect_error(scene, "fix c all sphgran/contact area -1", "area .* must be > 0");
-  expect_error(scene, "fix c all sphgran/contact every 0", "every must be >= 1");
-  expect_error(scene, "fix c all sphgran/contact critical_angle 200", "critical_angle must be in");
-  expect_error(scene, "fix c all sphgran/contact frobnicate 1", "Unknown fix sphgran/contact keyword");
-  expect_error(scene, "fix c all sphgran/contact rim_points 16", "rim_points must be 0-15");
-  expect_error(scene, "fix c all sphgran/contact rim_points 2 normal central",
-               "rim_points refines the colour law only");
-  expect_error(scene, "fix c all sphgran/contact interior maybe", "Expected boolean parameter");
-  expect_error(scene, "fix c all sphgran/contact rim_points 2 normal outline",
-               "rim_points refines the colour law only");
-  expect_error(scene, "fix c all sphgran/contact normal radial",
-               "normal must be 'colour'.*'outline'.*'average' \\(Eq. 41\\) or 'central'");
-  // 7-particle disks have no rim segments: the outline law would have gaps
-  auto hexagons = disk_scene(7, "");
-  hexagons.insert(hexagons.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-                                   "fix int all sphgran/integrate",
-                                   "fix c all sphgran/contact normal outline"});
-  expect_error(hexagons, "run 0", "normal outline found 6 rim particles without two rim neighbours");
-  expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
-  expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
-  expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");
-  expect_error(scene, "fix w all sphgran/wall xhi 0.005 xhi 0.006", "wall xhi given twice");
-  expect_error(scene, "fix w all sphgran/wall zlo 0", "Unknown fix sphgran/wall keyword: zlo");
-  expect_error(scene, "fix w all sphgran/wall xhi 0.005 law hertz",
-               "law must be 'colour' .* or 'mirror'");
-  // six disks created on top of each other: the colour law refuses to push
-  // a particle out of five disks at once instead of producing nonsense
-  expect_error(with(scene, {"create_atoms 0 single 1e-5 0 0 mol disk 2 rotate 0 0 0 1",
-                            "create_atoms 0 single 0 1e-5 0 mol disk 3 rotate 0 0 0 1",
-                            "create_atoms 0 single -1e-5 0 0 mol disk 4 rotate 0 0 0 1",
-                            "create_atoms 0 single 0 -1e-5 0 mol disk 5 rotate 0 0 0 1",
-                            "create_atoms 0 single 2e-5 0 0 mol disk 6 rotate 0 0 0 1",
-                            "fix c all sphgran/contact"}),
-               "run 0", "penetrates more than 4 other disks at once");
-  // a wall through the disk, or outside the box, stops the run
-  expect_error(with(scene, {"fix w all sphgran/wall xhi 0.001"}), "run 0",
-               "wall xhi at 0.001 has particles behind it");
-  expect_error(with(scene, {"fix w all sphgran/wall xlo -0.5"}), "run 0", "outside the box");
-  expect_error(with(scene, {"fix w all sphgran/wall xhi v_nothing"}), "run 0",
-               "variable nothing for wall xhi does not exist");
-  // the contact styles need the SPH pair style
-  expect_error({"units si", "dimension 2", "atom_style sphgran",
-                "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box",
-                "create_atoms 1 single 0 0 0", "set atom 1 mol 1", "set atom 1 mass 1",
-                "pair_style zero 1e-3", "pair_coeff * *", "fix c all sphgran/contact"},
-               "run 0", "Fix sphgran/contact requires pair_style sphgran/elastic");
-  expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed 0.1", "needs amplitude, speed, hold and cycles");
-  expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed -1 hold 0 cycles 1", "amplitude and speed must be > 0");
-  expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed 1 hold 0 cycles 0", "cycles must be >= 1");
-  expect_error(scene, "compute cl all sphgran/contact/local", "Illegal compute sphgran/contact/local");
-  expect_error(scene, "compute z all sphgran/coord", "Illegal compute sphgran/coord");
-  expect_error(scene, "compute p all sphgran/pressure int", "Illegal compute sphgran/pressure");
-  expect_error(with(scene, {"fix c all sphgran/contact", "compute p all sphgran/pressure c int",
-                            "thermo_style custom step c_p[4]"}),
-               "run 0", "int is not the ID of a fix sphgran/wall");
-  expect_error(with(scene, {"compute p all sphgran/pressure int int", "thermo_style custom step c_p[4]"}),
-               "run 0", "int is not the ID of a fix sphgran/contact");
-  expect_error(scene, "compute z all sphgran/coord int neighbours 3", "Unknown compute sphgran/coord keyword");
-  expect_error(scene, "compute z all sphgran/coord int rattler 0", "rattler N must be >= 1");
-  expect_error(with(scene, {"compute z all sphgran/coord int", "thermo_style custom step c_z[1]"}),
-               "run 0", "int is not the ID of a fix sphgran/contact");
-  expect_error(with(scene, {"compute cl all sphgran/contact/local int", "dump d all local 1 /dev/null c_cl[1]"}),
-               "run 0", "int is not the ID of a fix sphgran/contact");
-  expect_error(scene, "compute z all sphgran/coord pairs touching", "pairs needs c_<compute ID>");
-  expect_error(with(scene, {"compute z all sphgran/coord pairs c_nothing", "thermo_style custom step c_z[1]"}),
-               "run 0", "nothing is not a local compute with two columns of atom IDs");
-  expect_error(scene, "compute z all sphgran/coord c walls", "walls needs a value");
-  expect_error(scene, "compute z all sphgran/coord c walls v_w", "walls needs the ID of a fix sphgran/wall");
-  expect_error(scene, "compute z all sphgran/coord pairs c_t walls w", "walls needs v_<name>");
-  expect_error(with(scene, {"fix c all sphgran/contact", "compute z all sphgran/coord c walls int",
-                            "thermo_style custom step c_z[1]"}),
-               "run 0", "int is not the ID of a fix sphgran/wall");
-  expect_error(scene, "compute phi all sphgran/phi", "Illegal compute sphgran/phi");
-  expect_error(with(scene, {"compute phi all sphgran/phi int", "thermo_style custom step c_phi[1]"}),
-               "run 0", "int is not the ID of a fix sphgran/wall");
-  expect_error(scene, "compute o all sphgran/psi6", "Illegal compute sphgran/psi6");
-  expect_error(scene, "compute o all sphgran/psi6 c range 2", "Unknown compute sphgran/psi6 keyword");
-  expect_error(scene, "compute o all sphgran/psi6 c cutoff 0", "cutoff must be > 0");
-  expect_error(with(scene, {"compute o all sphgran/psi6 int", "thermo_style custom step c_o[1]"}),
-               "run 0", "int is not the ID of a fix sphgran/contact");
-  expect_error({"units si", "dimension 2", "boundary p p p", "atom_style sphgran",
-                "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box"},
-               "compute o all sphgran/psi6 c", "does not take periodic images");
+    auto scene = one_disk();
+    scene.push_back("fix int all sphgran/integrate");
+    expect_error(scene, "fix c all sphgran/contact threshold 1.5",
+                 "threshold must be in \\(0, 1\\)");
+    expect_error(scene, "fix c all sphgran/contact area -1", "area .* must be > 0");
+    expect_error(scene, "fix c all sphgran/contact every 0", "every must be >= 1");
+    expect_error(scene, "fix c all sphgran/contact critical_angle 200",
+                 "critical_angle must be in");
+    expect_error(scene, "fix c all sphgran/contact frobnicate 1",
+                 "Unknown fix sphgran/contact keyword");
+    expect_error(scene, "fix c all sphgran/contact rim_points 16", "rim_points must be 0-15");
+    expect_error(scene, "fix c all sphgran/contact rim_points 2 normal central",
+                 "rim_points refines the colour law only");
+    expect_error(scene, "fix c all sphgran/contact interior maybe", "Expected boolean parameter");
+    expect_error(scene, "fix c all sphgran/contact rim_points 2 normal outline",
+                 "rim_points refines the colour law only");
+    expect_error(scene, "fix c all sphgran/contact normal radial",
+                 "normal must be 'colour'.*'outline'.*'average' \\(Eq. 41\\) or 'central'");
+    // 7-particle disks have no rim segments: the outline law would have gaps
+    auto hexagons = disk_scene(7, "");
+    hexagons.insert(hexagons.end(),
+                    {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                     "fix int all sphgran/integrate", "fix c all sphgran/contact normal outline"});
+    expect_error(hexagons, "run 0",
+                 "normal outline found 6 rim particles without two rim neighbours");
+    expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
+    expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
+    expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");
+    expect_error(scene, "fix w all sphgran/wall xhi 0.005 xhi 0.006", "wall xhi given twice");
+    expect_error(scene, "fix w all sphgran/wall zlo 0", "Unknown fix sphgran/wall keyword: zlo");
+    expect_error(scene, "fix w all sphgran/wall xhi 0.005 law hertz",
+                 "law must be 'colour' .* or 'mirror'");
+    // six disks created on top of each other: the colour law refuses to push
+    // a particle out of five disks at once instead of producing nonsense
+    expect_error(with(scene, {"create_atoms 0 single 1e-5 0 0 mol disk 2 rotate 0 0 0 1",
+                              "create_atoms 0 single 0 1e-5 0 mol disk 3 rotate 0 0 0 1",
+                              "create_atoms 0 single -1e-5 0 0 mol disk 4 rotate 0 0 0 1",
+                              "create_atoms 0 single 0 -1e-5 0 mol disk 5 rotate 0 0 0 1",
+                              "create_atoms 0 single 2e-5 0 0 mol disk 6 rotate 0 0 0 1",
+                              "fix c all sphgran/contact"}),
+                 "run 0", "penetrates more than 4 other disks at once");
+    // a wall through the disk, or outside the box, stops the run
+    expect_error(with(scene, {"fix w all sphgran/wall xhi 0.001"}), "run 0",
+                 "wall xhi at 0.001 has particles behind it");
+    expect_error(with(scene, {"fix w all sphgran/wall xlo -0.5"}), "run 0", "outside the box");
+    expect_error(with(scene, {"fix w all sphgran/wall xhi v_nothing"}), "run 0",
+                 "variable nothing for wall xhi does not exist");
+    // the contact styles need the SPH pair style
+    expect_error({"units si", "dimension 2", "atom_style sphgran",
+                  "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box",
+                  "create_atoms 1 single 0 0 0", "set atom 1 mol 1", "set atom 1 mass 1",
+                  "pair_style zero 1e-3", "pair_coeff * *", "fix c all sphgran/contact"},
+                 "run 0", "Fix sphgran/contact requires pair_style sphgran/elastic");
+    expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed 0.1",
+                 "needs amplitude, speed, hold and cycles");
+    expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed -1 hold 0 cycles 1",
+                 "amplitude and speed must be > 0");
+    expect_error(scene, "fix cyc all sphgran/cyclic amplitude 0.02 speed 1 hold 0 cycles 0",
+                 "cycles must be >= 1");
+    expect_error(scene, "compute cl all sphgran/contact/local",
+                 "Illegal compute sphgran/contact/local");
+    expect_error(scene, "compute z all sphgran/coord", "Illegal compute sphgran/coord");
+    expect_error(scene, "compute p all sphgran/pressure int", "Illegal compute sphgran/pressure");
+    expect_error(with(scene, {"fix c all sphgran/contact", "compute p all sphgran/pressure c int",
+                              "thermo_style custom step c_p[4]"}),
+                 "run 0", "int is not the ID of a fix sphgran/wall");
+    expect_error(
+        with(scene, {"compute p all sphgran/pressure int int", "thermo_style custom step c_p[4]"}),
+        "run 0", "int is not the ID of a fix sphgran/contact");
+    expect_error(scene, "compute z all sphgran/coord int neighbours 3",
+                 "Unknown compute sphgran/coord keyword");
+    expect_error(scene, "compute z all sphgran/coord int rattler 0", "rattler N must be >= 1");
+    expect_error(
+        with(scene, {"compute z all sphgran/coord int", "thermo_style custom step c_z[1]"}),
+        "run 0", "int is not the ID of a fix sphgran/contact");
+    expect_error(with(scene, {"compute cl all sphgran/contact/local int",
+                              "dump d all local 1 /dev/null c_cl[1]"}),
+                 "run 0", "int is not the ID of a fix sphgran/contact");
+    expect_error(scene, "compute z all sphgran/coord pairs touching", "pairs needs c_<compute ID>");
+    expect_error(with(scene, {"compute z all sphgran/coord pairs c_nothing",
+                              "thermo_style custom step c_z[1]"}),
+                 "run 0", "nothing is not a local compute with two columns of atom IDs");
+    expect_error(scene, "compute z all sphgran/coord c walls", "walls needs a value");
+    expect_error(scene, "compute z all sphgran/coord c walls v_w",
+                 "walls needs the ID of a fix sphgran/wall");
+    expect_error(scene, "compute z all sphgran/coord pairs c_t walls w", "walls needs v_<name>");
+    expect_error(
+        with(scene, {"fix c all sphgran/contact", "compute z all sphgran/coord c walls int",
+                     "thermo_style custom step c_z[1]"}),
+        "run 0", "int is not the ID of a fix sphgran/wall");
+    expect_error(scene, "compute phi all sphgran/phi", "Illegal compute sphgran/phi");
+    expect_error(
+        with(scene, {"compute phi all sphgran/phi int", "thermo_style custom step c_phi[1]"}),
+        "run 0", "int is not the ID of a fix sphgran/wall");
+    expect_error(scene, "compute o all sphgran/psi6", "Illegal compute sphgran/psi6");
+    expect_error(scene, "compute o all sphgran/psi6 c range 2",
+                 "Unknown compute sphgran/psi6 keyword");
+    expect_error(scene, "compute o all sphgran/psi6 c cutoff 0", "cutoff must be > 0");
+    expect_error(with(scene, {"compute o all sphgran/psi6 int", "thermo_style custom step c_o[1]"}),
+                 "run 0", "int is not the ID of a fix sphgran/contact");
+    expect_error({"units si", "dimension 2", "boundary p p p", "atom_style sphgran",
+                  "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box"},
+                 "compute o all sphgran/psi6 c", "does not take periodic images");
 }

@@ -15,54 +15,53 @@ namespace {
 // boundary between the two ranks' subdomains
 std::vector<std::string> three_disks()
 {
-  auto scene = disk_scene(61, "");
-  scene.insert(scene.end(),
-               {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1", "create_atoms 0 single -0.01 0.004 0 mol disk 2 rotate 0 0 0 1",
-                "create_atoms 0 single 0.011 -0.003 0 mol disk 3 rotate 0 0 0 1",
-                "fix int all sphgran/integrate",
-                "variable vx atom 0.4*x/0.003-200*y+0.3", "variable vy atom -0.2*y/0.003+200*x",
-                "velocity all set v_vx v_vy NULL"});
-  return scene;
+    auto scene = disk_scene(61, "");
+    scene.insert(scene.end(),
+                 {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "create_atoms 0 single -0.01 0.004 0 mol disk 2 rotate 0 0 0 1",
+                  "create_atoms 0 single 0.011 -0.003 0 mol disk 3 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "variable vx atom 0.4*x/0.003-200*y+0.3",
+                  "variable vy atom -0.2*y/0.003+200*x", "velocity all set v_vx v_vy NULL"});
+    return scene;
 }
 
 // every field the SPH state has
 State state_of(Lammps &lmp)
 {
-  return state_of(lmp,
-                  {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY, Lammps::RHO, Lammps::ESPH,
-                   Lammps::SXX, Lammps::SYY, Lammps::SXY});
+    return state_of(lmp, {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY, Lammps::RHO, Lammps::ESPH,
+                          Lammps::SXX, Lammps::SYY, Lammps::SXY});
 }
 
-}    // namespace
+} // namespace
 
 TEST(Parallel, OneRankAndTwoRanksAgree)
 {
-  int me, nprocs;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
+    int me, nprocs;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
 
-  State serial(9);
-  if (me == 0) {
-    Lammps lmp(MPI_COMM_SELF);
-    lmp.cmds(three_disks());
+    State serial(9);
+    if (me == 0) {
+        Lammps lmp(MPI_COMM_SELF);
+        lmp.cmds(three_disks());
+        lmp.cmd("run 100");
+        serial = state_of(lmp);
+    }
+    broadcast(serial, 0);
+
+    Lammps lmp(MPI_COMM_WORLD);
+    auto scene = three_disks();
+    scene.insert(scene.begin() + 4, "processors 2 1 1");
+    lmp.cmds(scene);
     lmp.cmd("run 100");
-    serial = state_of(lmp);
-  }
-  broadcast(serial, 0);
-
-  Lammps lmp(MPI_COMM_WORLD);
-  auto scene = three_disks();
-  scene.insert(scene.begin() + 4, "processors 2 1 1");
-  lmp.cmds(scene);
-  lmp.cmd("run 100");
-  // both ranks own particles of the middle disk
-  int owned = lmp.lmp->atom->nlocal, least;
-  MPI_Allreduce(&owned, &least, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  EXPECT_GT(least, 61);
-  const double diff = relative_difference(serial, state_of(lmp));
-  EXPECT_LT(diff, 1e-10);
-  ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference", as_text(diff));
+    // both ranks own particles of the middle disk
+    int owned = lmp.lmp->atom->nlocal, least;
+    MPI_Allreduce(&owned, &least, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    EXPECT_GT(least, 61);
+    const double diff = relative_difference(serial, state_of(lmp));
+    EXPECT_LT(diff, 1e-10);
+    ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference", as_text(diff));
 }
 
 // A run continued from a restart file, or by a second run command, matches
@@ -70,37 +69,38 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
 // forces, XSPH velocities and vest, which a setup would not reproduce).
 TEST(Restart, ContinuesAsIfNotStopped)
 {
-  // one file per rank count: ctest runs this test on 1 and on 2 ranks at once
-  int nprocs;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  const std::string file = "sphgran_restart_test." + std::to_string(nprocs) + ".*.bin";
-  State at_once, in_two_runs, restarted;
-  {
-    Lammps lmp;
-    lmp.cmds(three_disks());
-    lmp.cmds({"restart 50 " + file, "run 100"});
-    at_once = state_of(lmp);
-  }
-  {
-    Lammps lmp;
-    lmp.cmds(three_disks());
-    lmp.cmds({"run 50", "run 50"});
-    in_two_runs = state_of(lmp);
-  }
-  const std::string at_50 = "sphgran_restart_test." + std::to_string(nprocs) + ".50.bin";
-  {
-    Lammps lmp;
-    lmp.cmds({"read_restart " + at_50, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
-              "run 50"});
-    restarted = state_of(lmp);
-  }
-  // a setup rebuilds the neighbour lists and sorts the atoms: sums in
-  // another order, round-off apart
-  EXPECT_LT(relative_difference(at_once, in_two_runs), 1e-12);
-  expect_restart_continues(at_once, restarted, at_50);
-  int me;
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  if (me == 0) std::remove(("sphgran_restart_test." + std::to_string(nprocs) + ".100.bin").c_str());
+    // one file per rank count: ctest runs this test on 1 and on 2 ranks at once
+    int nprocs;
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    const std::string file = "sphgran_restart_test." + std::to_string(nprocs) + ".*.bin";
+    State at_once, in_two_runs, restarted;
+    {
+        Lammps lmp;
+        lmp.cmds(three_disks());
+        lmp.cmds({"restart 50 " + file, "run 100"});
+        at_once = state_of(lmp);
+    }
+    {
+        Lammps lmp;
+        lmp.cmds(three_disks());
+        lmp.cmds({"run 50", "run 50"});
+        in_two_runs = state_of(lmp);
+    }
+    const std::string at_50 = "sphgran_restart_test." + std::to_string(nprocs) + ".50.bin";
+    {
+        Lammps lmp;
+        lmp.cmds({"read_restart " + at_50, "neighbor 2e-4 bin", "fix int all sphgran/integrate",
+                  "run 50"});
+        restarted = state_of(lmp);
+    }
+    // a setup rebuilds the neighbour lists and sorts the atoms: sums in
+    // another order, round-off apart
+    EXPECT_LT(relative_difference(at_once, in_two_runs), 1e-12);
+    expect_restart_continues(at_once, restarted, at_50);
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    if (me == 0)
+        std::remove(("sphgran_restart_test." + std::to_string(nprocs) + ".100.bin").c_str());
 }
 
 // A run after the velocities were set anew starts from them: its setup's
@@ -108,35 +108,36 @@ TEST(Restart, ContinuesAsIfNotStopped)
 // step's vest (the predicted velocity, not v).
 TEST(Restart, NewVelocitiesStartAfresh)
 {
-  auto vest_is_v = [](Lammps &lmp) {
-    const auto *atom = lmp.lmp->atom;
-    int same = 1, all;
-    for (int i = 0; i < atom->nlocal; i++)
-      if (atom->vest[i][0] != atom->v[i][0] || atom->vest[i][1] != atom->v[i][1]) same = 0;
-    MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-    return all == 1;
-  };
-  int nprocs;
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  const std::string file = "sphgran_new_velocities." + std::to_string(nprocs) + ".bin";
-  State in_session;
-  {
+    auto vest_is_v = [](Lammps &lmp) {
+        const auto *atom = lmp.lmp->atom;
+        int same         = 1, all;
+        for (int i = 0; i < atom->nlocal; i++)
+            if (atom->vest[i][0] != atom->v[i][0] || atom->vest[i][1] != atom->v[i][1]) same = 0;
+        MPI_Allreduce(&same, &all, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+        return all == 1;
+    };
+    int nprocs;
+    MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+    const std::string file = "sphgran_new_velocities." + std::to_string(nprocs) + ".bin";
+    State in_session;
+    {
+        Lammps lmp;
+        lmp.cmds(three_disks());
+        lmp.cmds({"run 50", "run 0"});
+        EXPECT_FALSE(vest_is_v(lmp));
+        lmp.cmds({"velocity all set 0.5 0.0 0.0", "run 0"});
+        EXPECT_TRUE(vest_is_v(lmp));
+        // a file written after new velocities, before a run, starts afresh too:
+        // the run read from it is the run that follows the write
+        lmp.cmds({"run 20", "velocity all set -0.5 0.0 0.0", "write_restart " + file, "run 30"});
+        in_session = state_of(lmp);
+    }
     Lammps lmp;
-    lmp.cmds(three_disks());
-    lmp.cmds({"run 50", "run 0"});
-    EXPECT_FALSE(vest_is_v(lmp));
-    lmp.cmds({"velocity all set 0.5 0.0 0.0", "run 0"});
+    lmp.cmds(
+        {"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate", "run 0"});
     EXPECT_TRUE(vest_is_v(lmp));
-    // a file written after new velocities, before a run, starts afresh too:
-    // the run read from it is the run that follows the write
-    lmp.cmds({"run 20", "velocity all set -0.5 0.0 0.0", "write_restart " + file, "run 30"});
-    in_session = state_of(lmp);
-  }
-  Lammps lmp;
-  lmp.cmds({"read_restart " + file, "neighbor 2e-4 bin", "fix int all sphgran/integrate", "run 0"});
-  EXPECT_TRUE(vest_is_v(lmp));
-  lmp.cmd("run 30");
-  expect_restart_continues(in_session, state_of(lmp), file);
+    lmp.cmd("run 30");
+    expect_restart_continues(in_session, state_of(lmp), file);
 }
 
 // The pair style's newton off branch (ghost pairs computed on both sides,
@@ -146,24 +147,24 @@ TEST(Restart, NewVelocitiesStartAfresh)
 // sums run in another order, so round-off apart.
 TEST(Newton, OffAndOnAgree)
 {
-  const double radius = 3.026e-3, dp = ring_spacing(61, radius);
-  State result[2];
-  for (int off = 0; off < 2; off++) {
-    Lammps lmp;
-    auto scene = three_disks();
-    scene.insert(scene.begin(), off ? "newton off" : "newton on");
-    for (auto &command : scene)
-      if (command.find("mol disk 3") != std::string::npos)
-        command = "create_atoms 0 single " + std::to_string(2.0 * radius - 0.1 * dp) +
-            " 0 0 mol disk 3 rotate 0 0 0 1";
-    scene.insert(scene.end(), "fix contact all sphgran/contact rim_points 2");
-    lmp.cmds(scene);
-    lmp.cmd("run 100");
-    EXPECT_EQ(lmp.lmp->force->newton_pair, off ? 0 : 1);
-    EXPECT_GT(lmp.equal("f_contact[1]"), 0.0);    // the comparison covers contact
-    result[off] = state_of(lmp);
-  }
-  const double diff = relative_difference(result[0], result[1]);
-  EXPECT_LT(diff, 1e-12);
-  ::testing::Test::RecordProperty("newton_off_vs_on_relative_difference", as_text(diff));
+    const double radius = 3.026e-3, dp = ring_spacing(61, radius);
+    State result[2];
+    for (int off = 0; off < 2; off++) {
+        Lammps lmp;
+        auto scene = three_disks();
+        scene.insert(scene.begin(), off ? "newton off" : "newton on");
+        for (auto &command : scene)
+            if (command.find("mol disk 3") != std::string::npos)
+                command = "create_atoms 0 single " + std::to_string(2.0 * radius - 0.1 * dp) +
+                          " 0 0 mol disk 3 rotate 0 0 0 1";
+        scene.insert(scene.end(), "fix contact all sphgran/contact rim_points 2");
+        lmp.cmds(scene);
+        lmp.cmd("run 100");
+        EXPECT_EQ(lmp.lmp->force->newton_pair, off ? 0 : 1);
+        EXPECT_GT(lmp.equal("f_contact[1]"), 0.0); // the comparison covers contact
+        result[off] = state_of(lmp);
+    }
+    const double diff = relative_difference(result[0], result[1]);
+    EXPECT_LT(diff, 1e-12);
+    ::testing::Test::RecordProperty("newton_off_vs_on_relative_difference", as_text(diff));
 }

@@ -76,8 +76,9 @@ void AtomVecSPHGran::init()
 {
   AtomVec::init();
   if (domain->dimension != 2)
-    error->all(FLERR,
-               "Atom style sphgran is two-dimensional: put 'dimension 2' before the box is created");
+    error->all(
+        FLERR,
+        "Atom style sphgran is two-dimensional: put 'dimension 2' before the box is created");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -147,11 +148,21 @@ void AtomVecSPHGran::pack_property_atom(int index, double *buf, int nvalues, int
       continue;
     }
     switch (index) {
-      case 0: buf[n] = rho[i]; break;
-      case 1: buf[n] = drho[i]; break;
-      case 2: buf[n] = esph[i]; break;
-      case 3: buf[n] = desph[i]; break;
-      default: buf[n] = deviatoric_stress[i][index - 4]; break;
+      case 0:
+        buf[n] = rho[i];
+        break;
+      case 1:
+        buf[n] = drho[i];
+        break;
+      case 2:
+        buf[n] = esph[i];
+        break;
+      case 3:
+        buf[n] = desph[i];
+        break;
+      default:
+        buf[n] = deviatoric_stress[i][index - 4];
+        break;
     }
   }
 }

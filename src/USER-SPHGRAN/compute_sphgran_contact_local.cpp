@@ -45,8 +45,9 @@ ComputeSPHGranContactLocal::ComputeSPHGranContactLocal(LAMMPS *lmp, int narg, ch
     Compute(lmp, narg, arg), contact(nullptr), nmax_rows(0), rows(nullptr)
 {
   if (narg != 4)
-    error->all(FLERR, "Illegal compute sphgran/contact/local command: use 'compute ID all "
-                      "sphgran/contact/local <ID of fix sphgran/contact>'");
+    error->all(FLERR,
+               "Illegal compute sphgran/contact/local command: use 'compute ID all "
+               "sphgran/contact/local <ID of fix sphgran/contact>'");
   fix_id = arg[3];
   local_flag = 1;
   size_local_cols = NCOLUMNS;
@@ -93,8 +94,8 @@ void ComputeSPHGranContactLocal::compute_local()
     row[FORCE_Y] = c.fy;
     row[POINT_X] = c.x;
     row[POINT_Y] = c.y;
-    double branch[3] = {centres[3 * c.b] - centres[3 * c.a], centres[3 * c.b + 1] - centres[3 * c.a + 1],
-                        0.0};
+    double branch[3] = {centres[3 * c.b] - centres[3 * c.a],
+                        centres[3 * c.b + 1] - centres[3 * c.a + 1], 0.0};
     domain->minimum_image(branch[0], branch[1], branch[2]);
     row[BRANCH_X] = branch[0];
     row[BRANCH_Y] = branch[1];

@@ -47,7 +47,6 @@ class ComputeSPHGranContactLocal : public Compute {
   class FixSPHGranContact *contact;
   int nmax_rows;
   double **rows;
-
 };
 
 }    // namespace LAMMPS_NS

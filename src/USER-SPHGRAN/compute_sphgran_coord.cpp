@@ -72,11 +72,13 @@ ComputeSPHGranCoord::ComputeSPHGranCoord(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "walls") == 0) {
       wall_id = arg[iarg + 1];
       if (pairs_mode && strncmp(arg[iarg + 1], "v_", 2) != 0)
-        error->all(FLERR, "Compute sphgran/coord pairs: walls needs v_<name>, an atom-style "
-                          "variable with the number of wall contacts of each atom");
+        error->all(FLERR,
+                   "Compute sphgran/coord pairs: walls needs v_<name>, an atom-style "
+                   "variable with the number of wall contacts of each atom");
       if (!pairs_mode && strncmp(arg[iarg + 1], "v_", 2) == 0)
-        error->all(FLERR, "Compute sphgran/coord: walls needs the ID of a fix sphgran/wall for "
-                          "SPH disks (v_name is for pairs)");
+        error->all(FLERR,
+                   "Compute sphgran/coord: walls needs the ID of a fix sphgran/wall for "
+                   "SPH disks (v_name is for pairs)");
     } else {
       error->all(FLERR, "Unknown compute sphgran/coord keyword: {} (expected rattler or walls)",
                  arg[iarg]);
@@ -101,8 +103,9 @@ void ComputeSPHGranCoord::init()
   if (pairs_mode) {
     pairs = modify->get_compute_by_id(source_id);
     if (!pairs || !pairs->local_flag || pairs->size_local_cols < 2)
-      error->all(FLERR, "Compute sphgran/coord: {} is not a local compute with two columns of "
-                        "atom IDs (compute property/local patom1 patom2 cutoff radius)",
+      error->all(FLERR,
+                 "Compute sphgran/coord: {} is not a local compute with two columns of "
+                 "atom IDs (compute property/local patom1 patom2 cutoff radius)",
                  source_id);
   } else {
     contact = dynamic_cast<FixSPHGranContact *>(modify->get_fix_by_id(source_id));
@@ -166,7 +169,8 @@ void ComputeSPHGranCoord::gather_pair_rows(std::vector<std::pair<tagint, tagint>
   }
   const auto all = SPHGRAN::gather_on_root(mine, MPI_DOUBLE, world);
   if (comm->me != 0) return;
-  for (size_t r = 0; r + 1 < all.size(); r += 2) touching.emplace_back((tagint) all[r], (tagint) all[r + 1]);
+  for (size_t r = 0; r + 1 < all.size(); r += 2)
+    touching.emplace_back((tagint) all[r], (tagint) all[r + 1]);
   // with newton off a pair across ranks is listed by both
   std::sort(touching.begin(), touching.end());
   touching.erase(std::unique(touching.begin(), touching.end()), touching.end());

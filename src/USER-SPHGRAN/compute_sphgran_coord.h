@@ -50,12 +50,11 @@ class ComputeSPHGranCoord : public Compute {
   class Compute *pairs;                // rows of two atom IDs, one row per touching pair
   class FixSPHGranWall *wall;          // walls of SPH disks, or
   int pairs_mode, min_contacts;
-  int wall_variable;                   // an atom-style variable: wall contacts of a DEM atom
+  int wall_variable;    // an atom-style variable: wall contacts of a DEM atom
 
   void gather_pair_rows(std::vector<std::pair<tagint, tagint>> &touching);
   std::vector<int> gather_wall_contacts(tagint max_id);
 };
-
 
 }    // namespace LAMMPS_NS
 

@@ -40,8 +40,9 @@ ComputeSPHGranPhi::ComputeSPHGranPhi(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), wall(nullptr), pair(nullptr)
 {
   if (narg != 4)
-    error->all(FLERR, "Illegal compute sphgran/phi command: use 'compute ID group sphgran/phi "
-                      "<ID of fix sphgran/wall>'");
+    error->all(FLERR,
+               "Illegal compute sphgran/phi command: use 'compute ID group sphgran/phi "
+               "<ID of fix sphgran/wall>'");
   wall_id = arg[3];
   vector_flag = 1;
   size_vector = NVALUES;
@@ -63,8 +64,9 @@ void ComputeSPHGranPhi::init()
     error->all(FLERR, "Compute sphgran/phi: {} is not the ID of a fix sphgran/wall", wall_id);
   pair = dynamic_cast<PairSPHGranElastic *>(force->pair_match("^sphgran/elastic", 0));
   if (!pair)
-    error->all(FLERR, "Compute sphgran/phi requires pair_style sphgran/elastic (for the "
-                      "reference densities of the disk materials)");
+    error->all(FLERR,
+               "Compute sphgran/phi requires pair_style sphgran/elastic (for the "
+               "reference densities of the disk materials)");
 }
 
 /* ----------------------------------------------------------------------

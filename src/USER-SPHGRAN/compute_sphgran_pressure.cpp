@@ -31,7 +31,21 @@
 using namespace LAMMPS_NS;
 
 namespace {
-enum { WALL_XX = 0, WALL_YY, WALL_XY, WALL_P, NET_XX, NET_YY, NET_XY, NET_P, KIN_XX, KIN_YY, KIN_XY, TOTAL_P, NVALUES };
+enum {
+  WALL_XX = 0,
+  WALL_YY,
+  WALL_XY,
+  WALL_P,
+  NET_XX,
+  NET_YY,
+  NET_XY,
+  NET_P,
+  KIN_XX,
+  KIN_YY,
+  KIN_XY,
+  TOTAL_P,
+  NVALUES
+};
 }
 
 /* ----------------------------------------------------------------------
@@ -42,8 +56,9 @@ ComputeSPHGranPressure::ComputeSPHGranPressure(LAMMPS *lmp, int narg, char **arg
     Compute(lmp, narg, arg), contact(nullptr), wall(nullptr)
 {
   if (narg != 5)
-    error->all(FLERR, "Illegal compute sphgran/pressure command: use 'compute ID all "
-                      "sphgran/pressure <ID of fix sphgran/contact> <ID of fix sphgran/wall>'");
+    error->all(FLERR,
+               "Illegal compute sphgran/pressure command: use 'compute ID all "
+               "sphgran/pressure <ID of fix sphgran/contact> <ID of fix sphgran/wall>'");
   contact_id = arg[3];
   wall_id = arg[4];
   vector_flag = 1;

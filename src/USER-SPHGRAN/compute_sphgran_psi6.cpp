@@ -47,8 +47,9 @@ ComputeSPHGranPsi6::ComputeSPHGranPsi6(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), contact(nullptr), pair(nullptr), cutoff_factor(1.4)
 {
   if (narg != 4 && narg != 6)
-    error->all(FLERR, "Illegal compute sphgran/psi6 command: use 'compute ID all sphgran/psi6 "
-                      "<ID of fix sphgran/contact> [cutoff <factor>]'");
+    error->all(FLERR,
+               "Illegal compute sphgran/psi6 command: use 'compute ID all sphgran/psi6 "
+               "<ID of fix sphgran/contact> [cutoff <factor>]'");
   fix_id = arg[3];
   if (narg == 6) {
     if (strcmp(arg[4], "cutoff") != 0)
@@ -58,8 +59,9 @@ ComputeSPHGranPsi6::ComputeSPHGranPsi6(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Compute sphgran/psi6: cutoff must be > 0 (a multiple of r_a + r_b)");
   }
   if (domain->xperiodic || domain->yperiodic)
-    error->all(FLERR, "Compute sphgran/psi6 needs boundary f or s in x and y (a container of "
-                      "walls): it does not take periodic images of disks");
+    error->all(FLERR,
+               "Compute sphgran/psi6 needs boundary f or s in x and y (a container of "
+               "walls): it does not take periodic images of disks");
   vector_flag = 1;
   size_vector = NVALUES;
   extvector = 0;

@@ -41,8 +41,9 @@ ComputeSPHGranStressAtom::ComputeSPHGranStressAtom(LAMMPS *lmp, int narg, char *
     Compute(lmp, narg, arg), nmax(0), stress(nullptr), pair(nullptr)
 {
   if (narg != 3)
-    error->all(FLERR, "Illegal compute sphgran/stress/atom command: it takes no arguments "
-                      "('compute ID group sphgran/stress/atom')");
+    error->all(FLERR,
+               "Illegal compute sphgran/stress/atom command: it takes no arguments "
+               "('compute ID group sphgran/stress/atom')");
   if (!dynamic_cast<AtomVecSPHGran *>(atom->avec))
     error->all(FLERR, "Compute sphgran/stress/atom requires atom_style sphgran");
   peratom_flag = 1;
@@ -60,8 +61,9 @@ void ComputeSPHGranStressAtom::init()
 {
   pair = dynamic_cast<PairSPHGranElastic *>(force->pair_match("^sphgran/elastic", 0));
   if (!pair)
-    error->all(FLERR, "Compute sphgran/stress/atom requires pair_style sphgran/elastic: the "
-                      "equation of state of each type is the pair style's");
+    error->all(FLERR,
+               "Compute sphgran/stress/atom requires pair_style sphgran/elastic: the "
+               "equation of state of each type is the pair style's");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -84,9 +86,8 @@ void ComputeSPHGranStressAtom::compute_peratom()
       continue;
     }
     const double p = pair->pressure(i);
-    const SPHGRAN::Tensor2 sigma = SPHGRAN::total_stress(p, s[i][AtomVecSPHGran::XX],
-                                                         s[i][AtomVecSPHGran::YY],
-                                                         s[i][AtomVecSPHGran::XY]);
+    const SPHGRAN::Tensor2 sigma = SPHGRAN::total_stress(
+        p, s[i][AtomVecSPHGran::XX], s[i][AtomVecSPHGran::YY], s[i][AtomVecSPHGran::XY]);
     out[SIGMA_XX] = sigma(0, 0);
     out[SIGMA_YY] = sigma(1, 1);
     out[SIGMA_XY] = sigma(0, 1);

@@ -53,8 +53,9 @@ enum { FLAG = 0, NORMAL_X, NORMAL_Y, NBOUNDARY };
 // pairs[first..] by disk, so that a point meets each foreign disk as one run
 void sort_by_disk(std::vector<int> &pairs, int first, const tagint *molecule)
 {
-  std::stable_sort(pairs.begin() + first, pairs.end(),
-                   [molecule](int a, int b) { return molecule[a] < molecule[b]; });
+  std::stable_sort(pairs.begin() + first, pairs.end(), [molecule](int a, int b) {
+    return molecule[a] < molecule[b];
+  });
 }
 }    // namespace
 
@@ -84,7 +85,8 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
 
   int iarg = 3;
   while (iarg < narg) {
-    if (iarg + 1 >= narg) error->all(FLERR, "Fix sphgran/contact: keyword {} needs a value", arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Fix sphgran/contact: keyword {} needs a value", arg[iarg]);
     if (strcmp(arg[iarg], "interior") == 0) {
       interior = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
@@ -112,15 +114,17 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "rim_points") == 0) {
       rim_points = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (rim_points < 0 || rim_points > 15)
-        error->all(FLERR, "Fix sphgran/contact: rim_points must be 0-15 (points between "
-                          "neighbouring rim particles; 2 is the measured choice)");
+        error->all(FLERR,
+                   "Fix sphgran/contact: rim_points must be 0-15 (points between "
+                   "neighbouring rim particles; 2 is the measured choice)");
       iarg += 2;
       continue;
     }
     const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     if (strcmp(arg[iarg], "threshold") == 0) {
       if (value <= 0.0 || value >= 1.0)
-        error->all(FLERR, "Fix sphgran/contact: threshold must be in (0, 1); the paper uses 0.85-0.90");
+        error->all(FLERR,
+                   "Fix sphgran/contact: threshold must be in (0, 1); the paper uses 0.85-0.90");
       threshold = value;
     } else if (strcmp(arg[iarg], "critical_angle") == 0) {
       if (value <= 0.0 || value >= 180.0)
@@ -128,7 +132,8 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       cos_critical = std::cos(value * MathConst::DEG2RAD);
     } else if (strcmp(arg[iarg], "area") == 0) {
       if (value <= 0.0)
-        error->all(FLERR, "Fix sphgran/contact: area (contact length per particle, in d0) must be > 0");
+        error->all(FLERR,
+                   "Fix sphgran/contact: area (contact length per particle, in d0) must be > 0");
       area_factor = value;
     } else if (strcmp(arg[iarg], "every") == 0) {
       every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -142,8 +147,9 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (rim_points > 0 && law != COLOUR)
-    error->all(FLERR, "Fix sphgran/contact: rim_points refines the colour law only; use it "
-                      "with normal colour");
+    error->all(FLERR,
+               "Fix sphgran/contact: rim_points refines the colour law only; use it "
+               "with normal colour");
 
   FixSPHGranContact::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -177,8 +183,9 @@ void FixSPHGranContact::init()
 {
   pair = dynamic_cast<PairSPHGranElastic *>(force->pair_match("^sphgran/elastic", 0));
   if (!pair)
-    error->all(FLERR, "Fix sphgran/contact requires pair_style sphgran/elastic: it takes the "
-                      "colour function, densities and sound speeds from it");
+    error->all(FLERR,
+               "Fix sphgran/contact requires pair_style sphgran/elastic: it takes the "
+               "colour function, densities and sound speeds from it");
   if (law != OUTLINE) pair->request_colour();
 
   const int ntp1 = atom->ntypes + 1;
@@ -187,10 +194,9 @@ void FixSPHGranContact::init()
   for (int a = 1; a < ntp1; a++)
     for (int b = 1; b < ntp1; b++) {
       // the colour law sees each body's colour with that body's own kernel
-      const double d = law == COLOUR ? std::max(pair->kernel(a, a).support(),
-                                                pair->kernel(b, b).support())
-                                     : contact_distance(pair->particle_spacing(a),
-                                                        pair->particle_spacing(b));
+      const double d = law == COLOUR
+          ? std::max(pair->kernel(a, a).support(), pair->kernel(b, b).support())
+          : contact_distance(pair->particle_spacing(a), pair->particle_spacing(b));
       detection_sq[a * ntp1 + b] = d * d;
       cut = std::max(cut, d);
     }
@@ -329,8 +335,9 @@ void FixSPHGranContact::post_force_normal()
 
       Vec2 n_av;
       const Vec2 n_j = {boundary[j][NORMAL_X], boundary[j][NORMAL_Y]};
-      if (law == CENTRAL ? !central_normal(r_ij, n_av)
-                  : !contact_normal(i_boundary, j_boundary, n_i, n_j, r_ij, cos_critical, n_av))
+      if (law == CENTRAL
+              ? !central_normal(r_ij, n_av)
+              : !contact_normal(i_boundary, j_boundary, n_i, n_j, r_ij, cos_critical, n_av))
         continue;
       const double depth = penetration(d_i, d_j, r_ij, n_av);
       if (depth <= 0.0) continue;
@@ -347,8 +354,7 @@ void FixSPHGranContact::post_force_normal()
       // weights gives one pair force along n_av, applied to both (linear
       // momentum exact)
       const double w = pair->kernel(itype, jtype).value(std::sqrt(rsq));
-      const double weight =
-          0.5 * area_factor * (d_i * pair->volume(j) + d_j * pair->volume(i)) * w;
+      const double weight = 0.5 * area_factor * (d_i * pair->volume(j) + d_j * pair->volume(i)) * w;
       const double fx = traction * weight * n_av.x, fy = traction * weight * n_av.y;
       f[i][0] -= fx;
       f[i][1] -= fy;
@@ -365,8 +371,8 @@ void FixSPHGranContact::post_force_normal()
         v_tally(nowned, owned, 2.0, v);
       }
       if (j < nlocal || tag[i] < tag[j]) {
-        contacts.push_back({molecule[i], molecule[j], fx, fy, x[i][0] + 0.5 * r_ij.x,
-                            x[i][1] + 0.5 * r_ij.y});
+        contacts.push_back(
+            {molecule[i], molecule[j], fx, fy, x[i][0] + 0.5 * r_ij.x, x[i][1] + 0.5 * r_ij.y});
         ncontacts += 1.0;
         couple += r_ij.x * fy - r_ij.y * fx;    // x_i x (-f) + x_j x f
         deepest = std::max(deepest, depth / (0.5 * (d_i + d_j)));
@@ -482,7 +488,8 @@ void FixSPHGranContact::detect_rim()
     const double beyond = 0.5 * pair->particle_spacing(type[a]);
     for (int jj = 0; jj < list->numneigh[a] && on_rim; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (molecule[j] == molecule[a] && (x[j][0] - x[a][0]) * nx + (x[j][1] - x[a][1]) * ny > beyond)
+      if (molecule[j] == molecule[a] &&
+          (x[j][0] - x[a][0]) * nx + (x[j][1] - x[a][1]) * ny > beyond)
         on_rim = false;
     }
     rim_normal[a][0] = on_rim ? 1.0 : 0.0;
@@ -684,7 +691,7 @@ inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, doubl
     scale = -(c_i * pj.volume * dw_b + c_j * pi.volume * dw_a);
   }
   if (scale == 0.0) return false;    // beyond both supports
-  fx = scale * rx;    // along x_i - x_j
+  fx = scale * rx;                   // along x_i - x_j
   fy = scale * ry;
   return true;
 }
@@ -794,40 +801,42 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
         point.vx += beta[m] * pm.vx;
         point.vy += beta[m] * pm.vy;
       }
-      foreign_colours(point, carriers, segment_first[s + 1] - segment_first[s],
-                      [&](tagint disk, double colour, double rate, int nearest, int begin, int end) {
-        const ColourReference ref = reference_of(disk);
-        const double depth = colour_penetration(colour, ref, d_a);
-        if (depth <= 0.0) return;
-        deepest = std::max(deepest, depth / d_a);
-        const double traction = colour_traction(a, nearest, depth, rate / ref.slope);
-        if (traction <= 0.0) return;
-        const double c = share *
-            colour_force_coefficient(traction, area_factor * d_a, pa.volume, touching_weight, 0.5, ref);
-        for (int p = begin; p < end; p++) {
-          if (stage_w[p] <= 0.0) continue;
-          const int j = carriers[p];
-          const auto &pj = pair->particle(j);
-          const double rx = point.x - pj.x, ry = point.y - pj.y;
-          const double scale = -c * pj.volume * stage_dw_over_r[p];
-          const double fx = scale * rx, fy = scale * ry;    // on the point, along x_point - x_j
-          rim_force[j][0] -= fx;
-          rim_force[j][1] -= fy;
-          for (int m = 0; m < 4; m++) {
-            rim_force[parents[m]][0] += beta[m] * fx;
-            rim_force[parents[m]][1] += beta[m] * fy;
-          }
-          if (evflag) {
-            double v[6] = {rx * fx, ry * fy, 0.0, rx * fy, 0.0, 0.0};
-            v_tally(1, &a, 1.0, v);
-          }
-          ncontacts += 1.0;
-          couple += rx * fy - ry * fx;
-          // force on disk_j from disk_i, at the midpoint
-          rim_contacts.push_back({pa.molecule, pj.molecule, -fx, -fy, 0.5 * (point.x + pj.x),
-                                  0.5 * (point.y + pj.y)});
-        }
-      });
+      foreign_colours(
+          point, carriers, segment_first[s + 1] - segment_first[s],
+          [&](tagint disk, double colour, double rate, int nearest, int begin, int end) {
+            const ColourReference ref = reference_of(disk);
+            const double depth = colour_penetration(colour, ref, d_a);
+            if (depth <= 0.0) return;
+            deepest = std::max(deepest, depth / d_a);
+            const double traction = colour_traction(a, nearest, depth, rate / ref.slope);
+            if (traction <= 0.0) return;
+            const double c = share *
+                colour_force_coefficient(traction, area_factor * d_a, pa.volume, touching_weight,
+                                         0.5, ref);
+            for (int p = begin; p < end; p++) {
+              if (stage_w[p] <= 0.0) continue;
+              const int j = carriers[p];
+              const auto &pj = pair->particle(j);
+              const double rx = point.x - pj.x, ry = point.y - pj.y;
+              const double scale = -c * pj.volume * stage_dw_over_r[p];
+              const double fx = scale * rx, fy = scale * ry;    // on the point, along x_point - x_j
+              rim_force[j][0] -= fx;
+              rim_force[j][1] -= fy;
+              for (int m = 0; m < 4; m++) {
+                rim_force[parents[m]][0] += beta[m] * fx;
+                rim_force[parents[m]][1] += beta[m] * fy;
+              }
+              if (evflag) {
+                double v[6] = {rx * fx, ry * fy, 0.0, rx * fy, 0.0, 0.0};
+                v_tally(1, &a, 1.0, v);
+              }
+              ncontacts += 1.0;
+              couple += rx * fy - ry * fx;
+              // force on disk_j from disk_i, at the midpoint
+              rim_contacts.push_back({pa.molecule, pj.molecule, -fx, -fy, 0.5 * (point.x + pj.x),
+                                      0.5 * (point.y + pj.y)});
+            }
+          });
     }
   }
   comm->reverse_comm(this);
@@ -1118,30 +1127,31 @@ void FixSPHGranContact::post_force_colour()
     const double share = energy_share_of(i);
     const Point point = {pi.x, pi.y, pi.vx, pi.vy};
     int nactive = 0;
-    foreign_colours(point, &foreign_j[foreign_first[ii]], foreign_first[ii + 1] - foreign_first[ii],
-                    [&](tagint disk, double colour, double rate, int nearest, int, int) {
-      const ColourReference ref = reference_of(disk);
-      const double depth = colour_penetration(colour, ref, d_i);
-      slots[i][DEEPEST] = std::max(slots[i][DEEPEST], depth / d_i);
-      if (depth <= 0.0) return;
-      const double traction = colour_traction(i, nearest, depth, rate / ref.slope);
-      deepest = std::max(deepest, depth / d_i);
-      if (first_run && depth / d_i > deepest_start) {
-        deepest_start = depth / d_i;
-        deepest_pair[0] = pi.molecule;
-        deepest_pair[1] = disk;
-      }
-      if (traction <= 0.0) return;
-      if (nactive == NSLOT)
-        error->one(FLERR,
-                   "Fix sphgran/contact: atom {} penetrates more than {} other disks at once; "
-                   "the disks overlap far beyond contact (check the packing and the time step)",
-                   tag[i], NSLOT);
-      slots[i][2 * nactive] = (double) disk;
-      slots[i][2 * nactive++ + 1] = share *
-          colour_force_coefficient(traction, area_factor * d_i, pi.volume,
-                                   pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
-    });
+    foreign_colours(
+        point, &foreign_j[foreign_first[ii]], foreign_first[ii + 1] - foreign_first[ii],
+        [&](tagint disk, double colour, double rate, int nearest, int, int) {
+          const ColourReference ref = reference_of(disk);
+          const double depth = colour_penetration(colour, ref, d_i);
+          slots[i][DEEPEST] = std::max(slots[i][DEEPEST], depth / d_i);
+          if (depth <= 0.0) return;
+          const double traction = colour_traction(i, nearest, depth, rate / ref.slope);
+          deepest = std::max(deepest, depth / d_i);
+          if (first_run && depth / d_i > deepest_start) {
+            deepest_start = depth / d_i;
+            deepest_pair[0] = pi.molecule;
+            deepest_pair[1] = disk;
+          }
+          if (traction <= 0.0) return;
+          if (nactive == NSLOT)
+            error->one(FLERR,
+                       "Fix sphgran/contact: atom {} penetrates more than {} other disks at once; "
+                       "the disks overlap far beyond contact (check the packing and the time step)",
+                       tag[i], NSLOT);
+          slots[i][2 * nactive] = (double) disk;
+          slots[i][2 * nactive++ + 1] = share *
+              colour_force_coefficient(traction, area_factor * d_i, pi.volume,
+                                       pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
+        });
   }
   if (first_run) warn_overlapping_disks(deepest_start, deepest_pair);
   comm_mode = 1;
@@ -1233,8 +1243,8 @@ void FixSPHGranContact::record_colour_contacts()
       if (tag[i] > tag[j] || !colour_pair_force(i, j, fx, fy)) continue;
       const auto &pi = pair->particle(i), &pj = pair->particle(j);
       // force on disk_j from disk_i, at the midpoint
-      contacts.push_back({pi.molecule, pj.molecule, -fx, -fy, 0.5 * (pi.x + pj.x),
-                          0.5 * (pi.y + pj.y)});
+      contacts.push_back(
+          {pi.molecule, pj.molecule, -fx, -fy, 0.5 * (pi.x + pj.x), 0.5 * (pi.y + pj.y)});
     }
   }
   contacts_step = update->ntimestep;
@@ -1278,8 +1288,9 @@ std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
   mine.reserve(NRECORD * contacts.size());
   for (const auto &c : contacts) {
     const bool swap = c.disk_i > c.disk_j;
-    mine.insert(mine.end(), {(double) (swap ? c.disk_j : c.disk_i), (double) (swap ? c.disk_i : c.disk_j),
-                             swap ? -c.fx : c.fx, swap ? -c.fy : c.fy, c.x, c.y});
+    mine.insert(mine.end(),
+                {(double) (swap ? c.disk_j : c.disk_i), (double) (swap ? c.disk_i : c.disk_j),
+                 swap ? -c.fx : c.fx, swap ? -c.fy : c.fy, c.x, c.y});
   }
   const auto all = SPHGRAN::gather_on_root(mine, MPI_DOUBLE, world);
   const int total = (int) all.size();
@@ -1301,8 +1312,8 @@ std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
   }
   for (const auto &entry : pairs) {
     const auto &sum = entry.second;
-    result.push_back({entry.first.first, entry.first.second, sum[0], sum[1], sum[2] / sum[4],
-                      sum[3] / sum[4]});
+    result.push_back(
+        {entry.first.first, entry.first.second, sum[0], sum[1], sum[2] / sum[4], sum[3] / sum[4]});
   }
   return result;
 }
@@ -1440,6 +1451,7 @@ double FixSPHGranContact::memory_usage()
 {
   return (double) atom->nmax * (NBOUNDARY + SLOT_COLUMNS + 7) * sizeof(double) +
       (double) (foreign_first.capacity() + foreign_j.capacity() + segment_atoms.capacity() +
-                segment_first.capacity() + segment_j.capacity()) * sizeof(int) +
+                segment_first.capacity() + segment_j.capacity()) *
+      sizeof(int) +
       (double) (contacts.capacity() + rim_contacts.capacity()) * sizeof(ParticleContact);
 }

@@ -83,19 +83,22 @@ class FixSPHGranContact : public Fix {
   // energy (1, or 1 / (N + 1) on a rim with points)
   int points_per_segment() const { return rim_points; }
   const std::vector<int> &rim_segments() const { return segment_atoms; }
-  double energy_share_of(int i) const { return rim_points > 0 || law == OUTLINE ? energy_share[i] : 1.0; }
+  double energy_share_of(int i) const
+  {
+    return rim_points > 0 || law == OUTLINE ? energy_share[i] : 1.0;
+  }
   // the outline law (normal outline): the segments carry the whole contact
   bool outline_law() const { return law == OUTLINE; }
 
  private:
-  double threshold;        // colour below this marks a boundary particle
-  double cos_critical;     // cos of the critical angle of Eq. 41
-  int interior;            // boundary particles also meet the other disk's interior ones
+  double threshold;       // colour below this marks a boundary particle
+  double cos_critical;    // cos of the critical angle of Eq. 41
+  int interior;           // boundary particles also meet the other disk's interior ones
   enum Law { AVERAGE, CENTRAL, COLOUR, OUTLINE };
-  int law;                 // the pair normal: Eq. 41, x_j - x_i, the colour law or the outline law
-  double area_factor;      // contact length A_i per boundary particle, in d0
-  int every;               // steps between boundary re-detections
-  double **boundary;       // per atom: flag (0/1), outward normal x, y
+  int law;               // the pair normal: Eq. 41, x_j - x_i, the colour law or the outline law
+  double area_factor;    // contact length A_i per boundary particle, in d0
+  int every;             // steps between boundary re-detections
+  double **boundary;     // per atom: flag (0/1), outward normal x, y
   class PairSPHGranElastic *pair;
   class NeighList *list;
   std::vector<double> detection_sq;    // Eq. 40 distance squared, per type pair
@@ -116,7 +119,8 @@ class FixSPHGranContact : public Fix {
   static constexpr int DEEPEST = 2 * NSLOT;    // a last column: the deepest penetration / d
   static constexpr int SLOT_COLUMNS = 2 * NSLOT + 1;
   static constexpr double RIM_SKIP = 0.15;
-  static constexpr int MAX_CHAIN = 16;    // rim particles of one disk near one segment    // rim points skipped where both ends are this far out (d)
+  static constexpr int MAX_CHAIN =
+      16;    // rim particles of one disk near one segment    // rim points skipped where both ends are this far out (d)
   std::vector<double> reference_colour, reference_slope, reference_diameter;
   SPHGRAN::ColourReference reference_of(tagint disk) const
   {
@@ -126,7 +130,7 @@ class FixSPHGranContact : public Fix {
   double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;
   int comm_mode;
-  bigint contacts_step;    // the step the colour law's contacts were recorded for
+  bigint contacts_step;       // the step the colour law's contacts were recorded for
   int foreign_pairs_stale;    // set by init(): the pairs are built at the next post_force
   std::vector<double> stage_r_squared, stage_inv_h, stage_alpha_d, stage_w, stage_dw_over_r;
 
@@ -134,18 +138,20 @@ class FixSPHGranContact : public Fix {
   // neighbouring rim particles; per segment its four particles (prev, a, b,
   // next, local or ghost) and the foreign particles near it, sorted by disk
   int rim_points;
-  double rim_reach;        // the farthest a rim neighbour may be; the list's extension
+  double rim_reach;          // the farthest a rim neighbour may be; the list's extension
   double largest_spacing;    // of all particle types
-  double *energy_share;    // per atom: 1, or 1 / (N + 1) on a rim with points (0 with the outline law)
-  double **rim_force;      // per atom and ghost: the points' forces, until the reverse comm
-  double **rim_normal;     // per atom and ghost, at builds: on the rim (0/1), outward normal
+  double
+      *energy_share;    // per atom: 1, or 1 / (N + 1) on a rim with points (0 with the outline law)
+  double **rim_force;     // per atom and ghost: the points' forces, until the reverse comm
+  double **rim_normal;    // per atom and ghost, at builds: on the rim (0/1), outward normal
   std::vector<int> segment_atoms, segment_first, segment_j;
   std::vector<ParticleContact> rim_contacts;
 
   struct Point {
     double x, y, vx, vy;
   };
-  template <class Visit> void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
+  template <class Visit>
+  void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
   double colour_traction(int i, int nearest, double depth, double rate) const;
   void detect_rim();
   void build_rim_segments();

@@ -32,8 +32,7 @@ using namespace FixConst;
 ------------------------------------------------------------------------- */
 
 FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), start_time(0.0), restored(0), restored_elapsed(0.0),
-    restored_step(0.0)
+    Fix(lmp, narg, arg), start_time(0.0), restored(0), restored_elapsed(0.0), restored_step(0.0)
 {
   scalar_flag = 1;
   vector_flag = 1;
@@ -47,7 +46,8 @@ FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
   double delay = 0.0;
   int iarg = 3;
   while (iarg < narg) {
-    if (iarg + 1 >= narg) error->all(FLERR, "Fix sphgran/cyclic: keyword {} needs a value", arg[iarg]);
+    if (iarg + 1 >= narg)
+      error->all(FLERR, "Fix sphgran/cyclic: keyword {} needs a value", arg[iarg]);
     const char *key = arg[iarg];
     if (strcmp(key, "amplitude") == 0) {
       protocol.amplitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -72,8 +72,9 @@ FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (!(have[0] && have[1] && have[2] && have[3]))
-    error->all(FLERR, "Fix sphgran/cyclic needs amplitude, speed, hold and cycles, e.g. "
-                      "'amplitude 0.02 speed 0.1 hold 1e-3 cycles 10'");
+    error->all(FLERR,
+               "Fix sphgran/cyclic needs amplitude, speed, hold and cycles, e.g. "
+               "'amplitude 0.02 speed 0.1 hold 1e-3 cycles 10'");
   if (protocol.amplitude <= 0.0 || protocol.speed <= 0.0)
     error->all(FLERR, "Fix sphgran/cyclic: amplitude and speed must be > 0");
   if (protocol.hold < 0.0 || delay < 0.0)

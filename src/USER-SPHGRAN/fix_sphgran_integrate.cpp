@@ -104,11 +104,13 @@ void FixSPHGranIntegrate::init()
     error->all(FLERR, "Fix sphgran/integrate requires atom_style sphgran");
   pair = dynamic_cast<PairSPHGranElastic *>(force->pair_match("^sphgran/elastic", 0));
   if (!pair)
-    error->all(FLERR, "Fix sphgran/integrate requires pair_style sphgran/elastic (alone or in "
-                      "pair_style hybrid)");
+    error->all(FLERR,
+               "Fix sphgran/integrate requires pair_style sphgran/elastic (alone or in "
+               "pair_style hybrid)");
   if (modify->get_fix_by_style("^sphgran/integrate").size() > 1)
-    error->all(FLERR, "Fix sphgran/integrate: use one of them; its group moves and every "
-                      "particle's density, stress and energy evolve");
+    error->all(FLERR,
+               "Fix sphgran/integrate: use one of them; its group moves and every "
+               "particle's density, stress and energy evolve");
   reset_dt();
 
   // a run that does not continue a last step: the force evaluation of the
@@ -326,7 +328,6 @@ double FixSPHGranIntegrate::compute_vector(int n)
   if (n == 1) return courant * stable_dt;
   return stable_dt > 0.0 ? update->dt / stable_dt : 0.0;
 }
-
 
 /* ----------------------------------------------------------------------
    restart files carry the last step's state (vest, an atom field, and

@@ -93,7 +93,8 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(arg[iarg], "area") == 0) {
       area_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (area_factor <= 0.0)
-        error->all(FLERR, "Fix sphgran/wall: area (contact length per particle, in d0) must be > 0");
+        error->all(FLERR,
+                   "Fix sphgran/wall: area (contact length per particle, in d0) must be > 0");
     } else if (strcmp(arg[iarg], "law") == 0) {
       if (strcmp(arg[iarg + 1], "colour") && strcmp(arg[iarg + 1], "mirror"))
         error->all(FLERR,
@@ -130,8 +131,9 @@ void FixSPHGranWall::init()
 {
   pair = dynamic_cast<PairSPHGranElastic *>(force->pair_match("^sphgran/elastic", 0));
   if (!pair)
-    error->all(FLERR, "Fix sphgran/wall requires pair_style sphgran/elastic (its materials, "
-                      "kernels, densities and sound speeds)");
+    error->all(FLERR,
+               "Fix sphgran/wall requires pair_style sphgran/elastic (its materials, "
+               "kernels, densities and sound speeds)");
   for (int k = 0; k < NFACES; k++) {
     if (variable_name[k].empty()) continue;
     variable_index[k] = input->variable->find(variable_name[k].c_str());
@@ -196,8 +198,9 @@ void FixSPHGranWall::check_placement()
     if (!active[k]) continue;
     const int dim = k / 2;
     if (position[k] < lo[dim] || position[k] > hi[dim])
-      error->all(FLERR, "Fix sphgran/wall: wall {} at {} is outside the box ({} to {}); place it "
-                        "inside",
+      error->all(FLERR,
+                 "Fix sphgran/wall: wall {} at {} is outside the box ({} to {}); place it "
+                 "inside",
                  face_names[k], position[k], lo[dim], hi[dim]);
   }
   double **x = atom->x;
@@ -285,14 +288,15 @@ double FixSPHGranWall::wall_push(int i, int face, double distance, const Vec2 &v
   // falls with distance, so no penetration beyond)
   if (distance >= 0.5 * d0) return 0.0;
   const CubicSpline2D &kernel = pair->kernel(itype, itype);
-  const PenaltyParameters penalty = rigid_penalty_parameters(
-      pair->density(i), pair->sound_speed(i), pair->material(itype).E, d0);
+  const PenaltyParameters penalty =
+      rigid_penalty_parameters(pair->density(i), pair->sound_speed(i), pair->material(itype).E, d0);
   const Vec2 n_w = inward[face];
   const double approach = speed[face] * inward_sign(face) - dot(velocity, n_w);
   if (mirror) {
     const Vec2 r_mirror = {-2.0 * distance * n_w.x, -2.0 * distance * n_w.y};
     const Vec2 n_av = {-n_w.x, -n_w.y};
-    const Vec2 v_mirror = {velocity.x + 2.0 * approach * n_w.x, velocity.y + 2.0 * approach * n_w.y};
+    const Vec2 v_mirror = {velocity.x + 2.0 * approach * n_w.x,
+                           velocity.y + 2.0 * approach * n_w.y};
     const double traction = contact_traction(penetration(d0, d0, r_mirror, n_av),
                                              penetration_rate(velocity, v_mirror, n_av), penalty);
     return traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * distance);

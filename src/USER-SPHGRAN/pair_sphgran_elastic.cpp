@@ -116,8 +116,7 @@ double *material_field(Material &m, int index)
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
     spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr),
-    colour(nullptr), comm_stage(STAGE_GRADIENTS), state_dt(0.0), colour_flag(0),
-    ntypes_plus_one(0)
+    colour(nullptr), comm_stage(STAGE_GRADIENTS), state_dt(0.0), colour_flag(0), ntypes_plus_one(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -227,7 +226,8 @@ void PairSPHGranElastic::settings(int narg, char **arg)
       corrected_gradient_flag = strcmp(arg[iarg + 1], "corrected") == 0;
       iarg += 2;
     } else if (key == "momentum") {
-      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "paper")))
+      if (iarg + 1 >= narg ||
+          (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "paper")))
         error->all(FLERR, "Pair style sphgran/elastic: momentum must be 'corrected' or 'paper'");
       corrected_momentum_flag = strcmp(arg[iarg + 1], "corrected") == 0;
       momentum_given = true;
@@ -791,8 +791,8 @@ void PairSPHGranElastic::update_particles()
       const double mean_pressure =
           0.5 * (state.pressure(rho[i], esph[i]) + state.pressure(rho_new, esph[i]));
       const Tensor2 mean_deviatoric = deviatoric + (0.5 * state_dt) * rate;
-      esph[i] += state_dt *
-          stress_power(mean_pressure, mean_deviatoric, velocity_gradient) / (0.5 * (rho[i] + rho_new));
+      esph[i] += state_dt * stress_power(mean_pressure, mean_deviatoric, velocity_gradient) /
+          (0.5 * (rho[i] + rho_new));
     }
     if (state_dt > 0.0) {
       rho[i] += state_dt * drho[i];
@@ -945,12 +945,15 @@ template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
       const double mj = pj.mass;
       const double viscosity = viscosity_flag ? stage_viscosity[p] : 0.0;
       const double fn = artificial_stress_flag
-          ? artificial_stress_factor(w_i[p], inv_w_spacing[pair_index], n_exponent, integer_exponent_4)
+          ? artificial_stress_factor(w_i[p], inv_w_spacing[pair_index], n_exponent,
+                                     integer_exponent_4)
           : 0.0;
 
       if (CORRECTED) {
-        const double2 p_g = (stress_x_i + load2(tj + P_XX)) * g[0] + (stress_y_i + load2(tj + P_XY)) * g[1];
-        const double2 art_g = (art_x_i + load2(tj + ART_XX)) * g[0] + (art_y_i + load2(tj + ART_XY)) * g[1];
+        const double2 p_g =
+            (stress_x_i + load2(tj + P_XX)) * g[0] + (stress_y_i + load2(tj + P_XY)) * g[1];
+        const double2 art_g =
+            (art_x_i + load2(tj + ART_XX)) * g[0] + (art_y_i + load2(tj + ART_XY)) * g[1];
         const double masses = mi * mj;
         const double2 viscous = (-masses * viscosity) * g;
         const double2 artificial = (masses * fn) * art_g;
@@ -1080,9 +1083,9 @@ void PairSPHGranElastic::read_restart(FILE *fp)
 
 void PairSPHGranElastic::write_restart_settings(FILE *fp)
 {
-  const int flags[NFLAGS] = {viscosity_flag,          artificial_stress_flag,
-                            xsph_flag,               corrected_gradient_flag,
-                            corrected_momentum_flag, artificial_stress_work_flag};
+  const int flags[NFLAGS] = {
+      viscosity_flag,          artificial_stress_flag,  xsph_flag,
+      corrected_gradient_flag, corrected_momentum_flag, artificial_stress_work_flag};
   const double values[5] = {viscosity_alpha, viscosity_beta, artificial_stress_epsilon,
                             artificial_stress_exponent, xsph_epsilon};
   fwrite(flags, sizeof(int), NFLAGS, fp);

@@ -33,7 +33,10 @@ struct Vec2 {
   double x, y;
 };
 
-inline double dot(const Vec2 &a, const Vec2 &b) { return a.x * b.x + a.y * b.y; }
+inline double dot(const Vec2 &a, const Vec2 &b)
+{
+  return a.x * b.x + a.y * b.y;
+}
 
 // Eq. 40: particles of diameters d_i, d_j are candidates for contact when
 // their centres are closer than this.

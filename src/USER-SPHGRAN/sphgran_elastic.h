@@ -63,8 +63,7 @@ inline double artificial_viscosity(double v_dot_x, double r_squared, double h,
 
 // Pi_ij for n pairs at once (the pair loop stages them column by column)
 inline void artificial_viscosity_pairs(int n, const double *_noalias v_dot_x,
-                                       const double *_noalias r_squared,
-                                       const double *_noalias h,
+                                       const double *_noalias r_squared, const double *_noalias h,
                                        const double *_noalias mean_sound_speed,
                                        const double *_noalias mean_density, double alpha,
                                        double beta, double *_noalias viscosity)

@@ -97,9 +97,9 @@ struct CubicSpline2D {
 // without branches or aliasing that the compiler vectorises, so that the
 // square roots and divisions of a particle's pairs run side by side instead
 // of stalling the accumulation that needs them.
-inline void evaluate_pairs(int n, const double *_noalias r_squared,
-                           const double *_noalias inv_h, const double *_noalias alpha_d,
-                           double *_noalias w, double *_noalias dw_over_r)
+inline void evaluate_pairs(int n, const double *_noalias r_squared, const double *_noalias inv_h,
+                           const double *_noalias alpha_d, double *_noalias w,
+                           double *_noalias dw_over_r)
 {
   for (int p = 0; p < n; p++)
     cubic_spline_2d(std::sqrt(r_squared[p]), inv_h[p], alpha_d[p], w[p], dw_over_r[p]);
@@ -131,8 +131,9 @@ class HalfPlaneColour2D {
     const double u = q / STEP;
     const int k = (int) u;
     const double t = u - k, t2 = t * t, t3 = t2 * t;
-    return (2.0 * t3 - 3.0 * t2 + 1.0) * colour_table[k] - (t3 - 2.0 * t2 + t) * STEP * line_table[k] +
-        (-2.0 * t3 + 3.0 * t2) * colour_table[k + 1] - (t3 - t2) * STEP * line_table[k + 1];
+    return (2.0 * t3 - 3.0 * t2 + 1.0) * colour_table[k] -
+        (t3 - 2.0 * t2 + t) * STEP * line_table[k] + (-2.0 * t3 + 3.0 * t2) * colour_table[k + 1] -
+        (t3 - t2) * STEP * line_table[k + 1];
   }
   double line_density(double q) const { return interpolate(line_table, q); }
 
@@ -153,7 +154,8 @@ class HalfPlaneColour2D {
     double sum = 0.0;
     const double bounds[3] = {0.0, t_inner, t_outer};
     for (int s = 0; s < 2; s++) {
-      const double half = 0.5 * (bounds[s + 1] - bounds[s]), mid = 0.5 * (bounds[s + 1] + bounds[s]);
+      const double half = 0.5 * (bounds[s + 1] - bounds[s]),
+                   mid = 0.5 * (bounds[s + 1] + bounds[s]);
       if (half <= 0.0) continue;
       for (int k = 0; k < 8; k++) {
         const double t = mid + half * node[k];
@@ -176,7 +178,8 @@ class HalfPlaneColour2D {
     colour_table[INTERVALS] = 0.0;
     for (int k = INTERVALS - 1; k >= 0; k--) {
       const double mid = line_integral((k + 0.5) * STEP);
-      colour_table[k] = colour_table[k + 1] + STEP / 6.0 * (line_table[k] + 4.0 * mid + line_table[k + 1]);
+      colour_table[k] =
+          colour_table[k + 1] + STEP / 6.0 * (line_table[k] + 4.0 * mid + line_table[k + 1]);
     }
   }
 

@@ -46,7 +46,9 @@ inline BondOrder bond_order_psi6(const std::vector<double> &x, const std::vector
   if (n == 0) return order;
   std::vector<int> by_x(n);
   std::iota(by_x.begin(), by_x.end(), 0);
-  std::sort(by_x.begin(), by_x.end(), [&x](int a, int b) { return x[a] < x[b]; });
+  std::sort(by_x.begin(), by_x.end(), [&x](int a, int b) {
+    return x[a] < x[b];
+  });
   const double reach = 2.0 * cutoff_factor * *std::max_element(radius.begin(), radius.end());
 
   std::vector<std::complex<double>> sum(n, 0.0);

@@ -31,7 +31,14 @@ struct CyclicProtocol {
   double hold = 0.0;         // duration of each hold (s)
   int cycles = 0;
 
-  enum Stage { BEFORE = 0, COMPRESS = 1, HOLD_COMPRESSED = 2, EXPAND = 3, HOLD_EXPANDED = 4, DONE = 5 };
+  enum Stage {
+    BEFORE = 0,
+    COMPRESS = 1,
+    HOLD_COMPRESSED = 2,
+    EXPAND = 3,
+    HOLD_EXPANDED = 4,
+    DONE = 5
+  };
   struct State {
     double displacement = 0.0, velocity = 0.0;    // inward travel and its rate
     int cycle = 0, stage = BEFORE;                // cycle counts from 1
