@@ -93,33 +93,10 @@ TEST(ElasticDisk, PlainGradientStressesASpinningDisk)
     EXPECT_GT(max_abs(lmp.gather(Lammps::SXY)), 100.0 * centripetal);
 }
 
-// A disk set vibrating (breathing plus an elliptic mode), with artificial
-// viscosity off, keeps kinetic plus internal energy within 1% over 5 periods.
-TEST(ElasticDisk, VibratingDiskConservesEnergy)
-{
-    Lammps lmp;
-    lmp.cmds(disk_scene(61, "viscosity off artificial_stress off xsph off"));
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-              "fix int all sphgran/integrate", "variable vx atom 1.5*x/" + std::to_string(RADIUS),
-              "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
-              "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
-              "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
-              "thermo_style custom step v_etot", "run 0"});
-    const double e0 = lmp.equal("v_etot");
-    double worst    = 0.0;
-    // the breathing period of this disk is about 64 steps of 1e-7 s
-    for (int k = 0; k < 40; k++) {
-        lmp.cmd("run 8 pre no post no");
-        worst = std::max(worst, std::fabs(lmp.equal("v_etot") - e0) / e0);
-    }
-    EXPECT_LT(worst, 0.01);
-    ::testing::Test::RecordProperty("energy_relative_deviation", as_text(worst));
-}
-
 namespace {
 
 // the largest relative deviation of kinetic plus internal energy of the
-// vibrating disk of VibratingDiskConservesEnergy over `periods` breathing
+// vibrating disk (breathing plus an elliptic mode) over `periods` breathing
 // periods (about 64 steps of 1e-7 s each), sampled every 8 steps
 double vibrating_disk_energy_deviation(const std::string &pair_options, int periods)
 {
@@ -162,6 +139,16 @@ double spinning_disk_angular_momentum_change(int particles, const std::string &p
 }
 
 } // namespace
+
+// A disk set vibrating (breathing plus an elliptic mode), with artificial
+// viscosity off, keeps kinetic plus internal energy within 1% over 5 periods.
+TEST(ElasticDisk, VibratingDiskConservesEnergy)
+{
+    const double worst =
+        vibrating_disk_energy_deviation("viscosity off artificial_stress off xsph off", 5);
+    EXPECT_LT(worst, 0.01);
+    ::testing::Test::RecordProperty("energy_relative_deviation", as_text(worst));
+}
 
 // momentum corrected (Bonet & Lok 1999): the stress terms
 // sigma_i B_i^-1 + sigma_j B_j^-1 exert no couple because B is the very
