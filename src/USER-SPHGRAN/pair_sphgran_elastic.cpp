@@ -66,9 +66,53 @@ static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == COR
                   DRHO == CORR_YY + 1 && XSPH_Y == XSPH_X + 1,
               "pass 1 updates these in pairs");
 
-// two doubles in one SSE register (GCC and Clang vector extension): pass 1
-// updates its sums two at a time
+// two doubles in one SSE register (the vector extension of GCC, Clang and
+// Intel's icpx): pass 1 updates its sums two at a time; other compilers get
+// the same operations on a plain pair of doubles
+#if defined(__GNUC__) && !defined(SPHGRAN_PORTABLE_DOUBLE2)
 typedef double double2 __attribute__((vector_size(16)));
+#else
+struct double2 {
+  double x[2];
+  double operator[](int k) const { return x[k]; }
+  double2 &operator+=(const double2 &b)
+  {
+    x[0] += b.x[0];
+    x[1] += b.x[1];
+    return *this;
+  }
+  double2 &operator-=(const double2 &b)
+  {
+    x[0] -= b.x[0];
+    x[1] -= b.x[1];
+    return *this;
+  }
+};
+inline double2 operator+(double2 a, const double2 &b)
+{
+  return a += b;
+}
+inline double2 operator-(double2 a, const double2 &b)
+{
+  return a -= b;
+}
+inline double2 operator-(const double2 &a)
+{
+  return {{-a.x[0], -a.x[1]}};
+}
+inline double2 operator*(double s, const double2 &a)
+{
+  return {{s * a.x[0], s * a.x[1]}};
+}
+inline double2 operator*(const double2 &a, double s)
+{
+  return s * a;
+}
+inline double2 operator*(const double2 &a, const double2 &b)    // element by element
+{
+  return {{a.x[0] * b.x[0], a.x[1] * b.x[1]}};
+}
+#endif
 inline double2 load2(const double *p)
 {
   double2 v;
