@@ -2,6 +2,10 @@
 # pinned LAMMPS source without patching or copying files into its tree.
 cmake_minimum_required(VERSION 3.16)
 project(sphgran CXX C)
+# C++17 for every target, as LAMMPS picks for its own (the physics tests include
+# lmptype.h, which stops older standards; clang++ 14 defaults to C++14)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 set(LAMMPS_SOURCE "${CMAKE_CURRENT_SOURCE_DIR}/.cache/lammps-src" CACHE PATH
     "unpacked LAMMPS 4 Feb 2025 source (cmake/fetch-lammps.sh puts it here)")
