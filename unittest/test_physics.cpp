@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 using namespace SPHGRAN;
@@ -144,7 +145,9 @@ TEST(EquationOfState, ReferenceStateAndCoefficients)
     EXPECT_DOUBLE_EQ(m.a0(), 11340.0 * 1190.0 * 1190.0); // 16.06 GPa
     EXPECT_DOUBLE_EQ(m.b0(), m.a0() * 2.6);
     EXPECT_DOUBLE_EQ(m.c0_coeff(), m.a0() * (1.6 + 3 * 0.64));
-    EXPECT_DOUBLE_EQ(eos.pressure(m.rho0, 0.0), 0.0);
+    // zero to the rounding of eta = rho (1 / rho0) - 1, a unit in the last
+    // place of 1 at most (g++ 12 gives 0, clang++ 14 a0 x 6.7e-17)
+    EXPECT_NEAR(eos.pressure(m.rho0, 0.0), 0.0, m.a0() * std::numeric_limits<double>::epsilon());
     EXPECT_NEAR(std::sqrt(eos.sound_speed_squared(m.rho0, 0.0)), 1190.0, 1e-9);
 }
 
