@@ -637,19 +637,23 @@ TEST(Collision, OneRankAndTwoRanksAgree)
 
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing
 // (the bidisperse packings): each disk's colour is taken with its own
-// kernel and the touching point with the other's particle diameter.
+// kernel and the touching point with the other's particle diameter; the
+// outline law at 37 and 61 particles.
 TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
 {
-    const double ratio = 1.4, dp = ring_spacing(37, RADIUS);
-    for (const std::string options : {"", "normal outline"})
+    const double ratio = 1.4;
+    for (const std::string options : {"", "normal outline", "normal outline P61"})
         for (double turn : {0.0, 10.0}) {
+            const int particles = options == "normal outline P61" ? 61 : 37;
+            const double dp     = ring_spacing(particles, RADIUS);
+            const std::string disk =
+                source_dir() + "/examples/disks/disk" + std::to_string(particles);
             for (double gap : {0.05, -0.05}) {
                 Lammps lmp;
                 lmp.cmds(
                     {"units si", "dimension 2", "boundary f f p", "atom_style sphgran",
                      "region box block -0.03 0.03 -0.03 0.03 -1e-3 1e-3", "create_box 2 box",
-                     "molecule disk " + source_dir() + "/examples/disks/disk37.mol",
-                     "molecule large " + source_dir() + "/examples/disks/disk37-large.mol",
+                     "molecule disk " + disk + ".mol", "molecule large " + disk + "-large.mol",
                      "create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) +
                          " 0 0 1",
                      "create_atoms 0 single " + std::to_string(RADIUS * (1 + ratio) + gap * dp) +
@@ -660,8 +664,8 @@ TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
                      "pair_coeff 2 2 " + source_dir() + "/potentials/lead.sphgran h " +
                          std::to_string(1.5 * ratio * dp) + " dp " + std::to_string(ratio * dp),
                      "neighbor " + std::to_string(0.3 * dp) + " bin",
-                     "fix int all sphgran/integrate", "fix contact all sphgran/contact " + options,
-                     "run 0"});
+                     "fix int all sphgran/integrate",
+                     "fix contact all sphgran/contact " + options.substr(0, 14), "run 0"});
                 const double fx = lmp.equal("fcm(b,x)");
                 if (gap > 0.0)
                     EXPECT_EQ(fx, 0.0) << "turn " << turn << " " << options;

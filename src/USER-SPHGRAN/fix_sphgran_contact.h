@@ -118,9 +118,10 @@ class FixSPHGranContact : public Fix {
   static constexpr int NSLOT = 4;
   static constexpr int DEEPEST = 2 * NSLOT;    // a last column: the deepest penetration / d
   static constexpr int SLOT_COLUMNS = 2 * NSLOT + 1;
+  // rim segments are skipped where both ends are this far out (in d)
   static constexpr double RIM_SKIP = 0.15;
-  static constexpr int MAX_CHAIN =
-      16;    // rim particles of one disk near one segment    // rim points skipped where both ends are this far out (d)
+  // rim particles of one disk near one segment (outline law)
+  static constexpr int MAX_CHAIN = 32;
   std::vector<double> reference_colour, reference_slope, reference_diameter;
   SPHGRAN::ColourReference reference_of(tagint disk) const
   {
