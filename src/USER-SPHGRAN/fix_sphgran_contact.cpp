@@ -866,12 +866,8 @@ void FixSPHGranContact::outline_chains(int a, int b)
   // (each of the two particles moves at most skin / 2 before the next build)
   const double touch = 0.5 * rim_reach + largest_spacing + neighbor->skin;
   const double reach = touch + 2.5 * rim_reach;
-  struct Near {
-    int j;
-    tagint disk;
-    double distance_sq, along;
-  };
-  std::vector<Near> near;
+  std::vector<ChainCandidate> &near = near_rim;
+  near.clear();
   const int *jlist = list->firstneigh[a];
   for (int jj = 0; jj < list->numneigh[a]; jj++) {
     const int j = jlist[jj] & NEIGHMASK;
@@ -880,7 +876,7 @@ void FixSPHGranContact::outline_chains(int a, int b)
     const double rsq = dx * dx + dy * dy;
     if (rsq < reach * reach) near.push_back({j, molecule[j], rsq, 0.0});
   }
-  std::sort(near.begin(), near.end(), [](const Near &p, const Near &q) {
+  std::sort(near.begin(), near.end(), [](const ChainCandidate &p, const ChainCandidate &q) {
     return p.disk != q.disk ? p.disk < q.disk : p.distance_sq < q.distance_sq;
   });
   for (size_t run = 0; run < near.size();) {
@@ -889,7 +885,8 @@ void FixSPHGranContact::outline_chains(int a, int b)
     const int nearest = near[run].j;
     if (near[run].distance_sq < touch * touch) {
       const double nx = rim_normal[nearest][1], ny = rim_normal[nearest][2];
-      std::vector<Near> chain;
+      std::vector<ChainCandidate> &chain = chain_rim;
+      chain.clear();
       for (size_t k = run; k < end; k++) {
         const int j = near[k].j;
         const double cosine = nx * rim_normal[j][1] + ny * rim_normal[j][2];
@@ -898,7 +895,7 @@ void FixSPHGranContact::outline_chains(int a, int b)
         chain.push_back(near[k]);
         chain.back().along = std::atan2(sine, cosine);
       }
-      std::sort(chain.begin(), chain.end(), [](const Near &p, const Near &q) {
+      std::sort(chain.begin(), chain.end(), [](const ChainCandidate &p, const ChainCandidate &q) {
         return p.along < q.along;
       });
       if ((int) chain.size() > MAX_CHAIN)
@@ -906,7 +903,7 @@ void FixSPHGranContact::outline_chains(int a, int b)
                    "Fix sphgran/contact: a rim segment of disk {} meets {} rim particles of disk "
                    "{} (at most {}): the outline law needs disks of similar particle spacings",
                    molecule[a], chain.size(), near[run].disk, (int) MAX_CHAIN);
-      for (const Near &link : chain) segment_j.push_back(link.j);
+      for (const ChainCandidate &link : chain) segment_j.push_back(link.j);
     }
     run = end;
   }
@@ -977,8 +974,7 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
     const int a = parents[1];
     const auto &pa = pair->particle(a);
     const double d_a = pair->particle_spacing(pa.type);
-    // Eq. 43's W_ij V_j for one partner at the touching distance, as in the colour law
-    const double touching_weight = pa.volume * pair->kernel(pa.type, pa.type).value(d_a);
+    const double touching_kernel = pair->kernel(pa.type, pa.type).value(d_a);
     Vec2 curve_a[4];
     for (int m = 0; m < 4; m++)
       curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
@@ -1045,7 +1041,8 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         const double traction = colour_traction(a, other[1], overlap, rate);
         deepest = std::max(deepest, overlap / d_a);
         if (traction <= 0.0) continue;
-        const double push = 0.5 * area_factor * d_a * w[n] * touching_weight * traction;
+        const double push =
+            outline_push(traction, area_factor * d_a, w[n], pa.volume, touching_kernel, 0.5);
         const double fx = push * outward.x, fy = push * outward.y;    // on x_t
         for (int m = 0; m < 4; m++) {
           rim_force[parents[m]][0] += node.a.beta[m] * fx;

@@ -162,6 +162,12 @@ class FixSPHGranContact : public Fix {
   // rim particles of each foreign disk it may touch before the next build,
   // in the order of that disk's outline (counter-clockwise), in segment_j
   void outline_chains(int a, int b);
+  struct ChainCandidate {
+    int j;
+    tagint disk;
+    double distance_sq, along;
+  };
+  std::vector<ChainCandidate> near_rim, chain_rim;    // outline_chains' scratch, kept between calls
   void post_force_outline();
   void outline_forces(double &ncontacts, double &couple, double &deepest);
 

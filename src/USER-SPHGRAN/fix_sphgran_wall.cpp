@@ -345,9 +345,6 @@ void FixSPHGranWall::segment_pushes()
     const int a = parents[1], itype = type[a];
     if (!(mask[a] & groupbit)) continue;
     const double d0 = pair->particle_spacing(itype);
-    const PenaltyParameters penalty = rigid_penalty_parameters(
-        pair->density(a), pair->sound_speed(a), pair->material(itype).E, d0);
-    const double touching_weight = pair->volume(a) * pair->kernel(itype, itype).value(d0);
     Vec2 curve[4];
     for (int m = 0; m < 4; m++) curve[m] = {x[parents[m]][0], x[parents[m]][1]};
     for (int k = 0; k < NFACES; k++) {
@@ -372,7 +369,11 @@ void FixSPHGranWall::segment_pushes()
           w[nnodes] = 1.0 / (npoints + 1);
         }
       }
+      if (nnodes == 0) continue;
       const Vec2 n_w = inward[k];
+      const PenaltyParameters penalty = rigid_penalty_parameters(
+          pair->density(a), pair->sound_speed(a), pair->material(itype).E, d0);
+      const double touching_kernel = pair->kernel(itype, itype).value(d0);
       for (int n = 0; n < nnodes; n++) {
         const CurveSample sample = catmull_rom_sample(curve, t[n]);
         Vec2 velocity = {0.0, 0.0};
@@ -383,8 +384,10 @@ void FixSPHGranWall::segment_pushes()
         double push;
         if (outline) {
           const double approach = speed[k] * sign - dot(velocity, n_w);
-          push = area_factor * d0 * w[n] * touching_weight *
+          const double traction =
               contact_traction(0.5 * d0 - height(sample.point), approach, penalty);
+          push =
+              outline_push(traction, area_factor * d0, w[n], pair->volume(a), touching_kernel, 1.0);
         } else {
           push = w[n] * wall_push(a, k, height(sample.point), velocity);
         }

@@ -211,6 +211,18 @@ inline double colour_force_coefficient(double traction, double contact_length, d
   return share * contact_length * volume * touching_weight * traction / ref.slope;
 }
 
+// The outline law's push (N per unit thickness) at a node of weight
+// node_weight (a fraction of the segment) on a segment that carries
+// contact_length of outline: Eq. 43's traction x A_i x V_j W_ij with one
+// partner at the touching distance (volume x touching_kernel, as the colour
+// law weighs a particle), `share` of it (1/2 between two disks, whose
+// segments both carry it; 1 against a wall, which has no outline)
+inline double outline_push(double traction, double contact_length, double node_weight,
+                           double volume, double touching_kernel, double share)
+{
+  return share * contact_length * node_weight * volume * touching_kernel * traction;
+}
+
 // Rim points (fix sphgran/contact rim_points N, a reading beyond the paper):
 // the colour law's energy is sampled at the particles, so the load on a
 // disk rim sits on the few particles inside the other disk's outline and
