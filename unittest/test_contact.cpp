@@ -357,11 +357,15 @@ RestingPair resting_pair(int particles, double distance, double turn,
 // F_n R) and F_n varies by -34%..+20% at 0.05 dp (0.8998 of the mean at 127
 // particles, 0.15 dp); with 2 rim points per rim spacing the torque is below
 // 0.01 F_n R and F_n within 10% of its mean (measured 0.0055 and 3.2% at
-// most; doc/fix_sphgran_contact.rst).
+// most; doc/fix_sphgran_contact.rst). The outline law, whose curve through
+// rim particles on a circle is that circle, at 19 and 37 particles too:
+// torque and |F_t| / F_n below 1e-5, F_n within 1e-4 of its mean.
 TEST(Contact, ColourLawRegistrationScan)
 {
     for (const std::string options : {"", "rim_points 2", "normal outline"})
-        for (int particles : {61, 127}) {
+        for (int particles : {19, 37, 61, 127}) {
+            const bool outline = options == "normal outline";
+            if (particles < 61 && !outline) continue;
             const double dp          = ring_spacing(particles, RADIUS);
             const double rim_spacing = 60.0 / outer_ring(particles);
             for (double overlap : {0.05, 0.15}) {
@@ -388,6 +392,14 @@ TEST(Contact, ColourLawRegistrationScan)
                 EXPECT_LT(worst_couple, 1e-12) << where;
                 const bool rim_points = !options.empty();
                 if (rim_points) EXPECT_LE(worst_torque, 0.01) << where;
+                if (outline) {
+                    // the outline is the rim's circle itself: what remains is the
+                    // quadrature of the overlap's ends (measured <= 1e-6 F_n R)
+                    EXPECT_LE(worst_torque, 1e-5) << where;
+                    EXPECT_LE(worst_ratio, 1e-5) << where;
+                    EXPECT_GT(*range.first / mean, 1.0 - 1e-4) << where;
+                    EXPECT_LT(*range.second / mean, 1.0 + 1e-4) << where;
+                }
                 if (overlap > 0.1 && (rim_points || particles == 61)) {
                     EXPECT_GT(*range.first / mean, 0.9) << where;
                     EXPECT_LT(*range.second / mean, 1.1) << where;
@@ -523,6 +535,46 @@ TEST(Wall, RimPointsCentreThePush)
                 ::testing::Test::RecordProperty("wall_Fn_max_over_mean_" + tag,
                                                 as_text(*range.second / mean));
             }
+}
+
+// Two resting disks squeezed between two walls (overlaps of 0.1 dp at each
+// contact), at rest, the scene symmetric under the mirror y -> -y: the
+// column must not start to spin. A contact law that reads the material state
+// (density, sound speed, volume) of the particle owning a rim segment
+// instead of the state along the segment pushes harder on one side of every
+// contact, the same hand each time: the rim points and the outline law did,
+// and such a disk between two walls reached R omega = 0.015 m/s in 400
+// steps (0.2 dp of squeeze), spinning a packing's disks all one way. With
+// the state interpolated along the segment the mirror symmetry holds to
+// round-off (< 1e-9 m/s asserted; measured values recorded).
+TEST(Wall, SqueezedColumnDoesNotSpin)
+{
+    for (int particles : {37, 61})
+        for (const std::string options : {"rim_points 2", "normal outline"}) {
+            Lammps lmp;
+            lmp.cmds(disk_scene(particles, ""));
+            const double dp = ring_spacing(particles, RADIUS), centre = RADIUS - 0.05 * dp;
+            const double wall = 2.0 * RADIUS - 0.2 * dp;
+            lmp.cmds({"create_atoms 0 single " + std::to_string(-centre) +
+                          " 0 0 mol disk 1 rotate 0 0 0 1",
+                      "create_atoms 0 single " + std::to_string(centre) +
+                          " 0 0 mol disk 2 rotate 0 0 0 1",
+                      "group a molecule 1", "group b molecule 2", "fix int all sphgran/integrate",
+                      "fix contact all sphgran/contact " + options,
+                      "fix wall all sphgran/wall xlo " + std::to_string(-wall) + " xhi " +
+                          std::to_string(wall),
+                      "run 400"});
+            const double spin_a =
+                RADIUS * std::fabs(lmp.equal("angmom(a,z)") / lmp.equal("inertia(a,zz)"));
+            const double spin_b =
+                RADIUS * std::fabs(lmp.equal("angmom(b,z)") / lmp.equal("inertia(b,zz)"));
+            EXPECT_GT(lmp.equal("f_wall[1]"), 0.0) << particles << " " << options;
+            EXPECT_GT(lmp.equal("f_contact[1]"), 0.0) << particles << " " << options;
+            EXPECT_LT(std::max(spin_a, spin_b), 1e-9) << particles << " " << options;
+            ::testing::Test::RecordProperty("column_rim_speed_" + std::to_string(particles) + "_" +
+                                                options,
+                                            as_text(std::max(spin_a, spin_b)));
+        }
 }
 
 // The wall needs the contact fix's rim segments of the same step.

@@ -411,28 +411,85 @@ TEST(ContactLaw, CatmullRomRimPointsLieOnTheCircleOfTheRim)
     EXPECT_NEAR(std::atan2(y, x), 0.5 * step, 1e-12); // halfway along the arc, by symmetry
 }
 
-// The outline law's geometry: the curve's derivative weights against finite
-// differences of its weights; the nearest point of a chain on a circle (a
-// 24-particle rim of radius 4) at the distance of the circle to within the
-// curve's error (1e-3 of the radius, above), along the radius to within
-// 2e-3 rad (that radial error, 4.4e-4, varies over a quarter spacing), and
-// on the line through p along `outward` to round-off (the force exerts no
+// The outline law's curve (OutlineSegment): through rim particles on a
+// circle it is that circle, at any spacing and any turn of the particles
+// (point on the circle, tangent along it, to round-off); its derivatives
+// agree with finite differences of its points; its weights sum to 1 and
+// place the point; its line weights are uniform along a circle; collinear particles give their
+// line; on an ellipse the segments meet with one tangent direction at a shared particle.
+TEST(ContactLaw, OutlineCurveThroughRimParticles)
+{
+    auto on_circle = [](double radius, double angle) {
+        return Vec2{1.5 + radius * std::cos(angle), -0.7 + radius * std::sin(angle)};
+    };
+    for (int rim : {12, 18, 24, 36})
+        for (double turn : {0.0, 0.37, 2.1}) {
+            const double step = 2.0 * M_PI / rim, radius = 3.0;
+            Vec2 c[4];
+            for (int m = 0; m < 4; m++)
+                c[m] = on_circle(radius, turn + (m - 1) * step);
+            const SPHGRAN::OutlineSegment segment(c);
+            for (double t : {0.0, 0.1, 0.5, 0.77, 1.0}) {
+                const SPHGRAN::CurveSample sample = SPHGRAN::outline_sample(segment, t);
+                const Vec2 r                      = {sample.point.x - 1.5, sample.point.y + 0.7};
+                EXPECT_NEAR(std::sqrt(dot(r, r)), radius, 1e-14 * radius) << rim << " " << t;
+                EXPECT_NEAR(dot(r, sample.tangent), 0.0,
+                            1e-13 * radius * std::sqrt(dot(sample.tangent, sample.tangent)));
+                // uniform line density on a circle: a node's weight per unit t is
+                // its speed over the arc's length
+                const double speed = std::sqrt(dot(sample.tangent, sample.tangent));
+                EXPECT_NEAR(segment.line_weight(1.0, sample.tangent), speed / (radius * step),
+                            1e-13)
+                    << rim << " " << t;
+                double sum  = 0.0;
+                Vec2 placed = {0.0, 0.0};
+                for (int m = 0; m < 4; m++) {
+                    sum += sample.beta[m];
+                    placed.x += sample.beta[m] * c[m].x;
+                    placed.y += sample.beta[m] * c[m].y;
+                }
+                EXPECT_NEAR(sum, 1.0, 1e-14);
+                EXPECT_NEAR(placed.x, sample.point.x, 1e-14 * radius);
+                EXPECT_NEAR(placed.y, sample.point.y, 1e-14 * radius);
+            }
+        }
+    // derivatives against finite differences on an irregular, convex quadruple
+    const Vec2 irregular[4] = {{0.0, -1.0}, {1.0, -0.2}, {1.3, 0.8}, {0.9, 1.9}};
+    const SPHGRAN::OutlineSegment segment(irregular);
+    for (double t : {0.0, 0.3, 0.7, 1.0}) {
+        const double h = 1e-6;
+        Vec2 p, d1, d2, up, up1, down, down1, unused;
+        segment.evaluate(t, p, d1, d2);
+        segment.evaluate(t + h, up, up1, unused);
+        segment.evaluate(t - h, down, down1, unused);
+        EXPECT_NEAR(d1.x, (up.x - down.x) / (2 * h), 1e-8) << t;
+        EXPECT_NEAR(d1.y, (up.y - down.y) / (2 * h), 1e-8) << t;
+        EXPECT_NEAR(d2.x, (up1.x - down1.x) / (2 * h), 1e-7) << t;
+        EXPECT_NEAR(d2.y, (up1.y - down1.y) / (2 * h), 1e-7) << t;
+    }
+    // collinear particles: the line between them
+    const Vec2 line[4]              = {{-1.0, 2.0}, {0.0, 2.0}, {1.0, 2.0}, {2.0, 2.0}};
+    const SPHGRAN::CurveSample flat = SPHGRAN::outline_sample(SPHGRAN::OutlineSegment(line), 0.4);
+    EXPECT_NEAR(flat.point.x, 0.4, 1e-15);
+    EXPECT_NEAR(flat.point.y, 2.0, 1e-15);
+    // an ellipse: one tangent direction where two segments meet
+    std::vector<Vec2> ellipse;
+    for (int k = 0; k < 5; k++)
+        ellipse.push_back({2.0 * std::cos(0.4 * k), std::sin(0.4 * k)});
+    Vec2 unused, end_tangent, start_tangent;
+    SPHGRAN::OutlineSegment(ellipse.data()).evaluate(1.0, unused, end_tangent, unused);
+    SPHGRAN::OutlineSegment(ellipse.data() + 1).evaluate(0.0, unused, start_tangent, unused);
+    EXPECT_NEAR(end_tangent.x * start_tangent.y - end_tangent.y * start_tangent.x, 0.0,
+                1e-14 * dot(end_tangent, start_tangent));
+    EXPECT_GT(dot(end_tangent, start_tangent), 0.0);
+}
+
+// The nearest point of a chain on a circle (a 24-particle rim of radius 4):
+// at the circle's distance and along the radius to round-off (the curve is
+// the circle), on the line through p along `outward` (the force exerts no
 // couple), outside and inside; the same point from a guess one segment off.
 TEST(ContactLaw, OutlineNearestPointOfAChainOnACircle)
 {
-    for (double t : {0.0, 0.3, 0.7, 1.0}) {
-        double first[4], second[4], up[4], down[4], up_first[4], down_first[4], unused[4];
-        const double h = 1e-6;
-        SPHGRAN::catmull_rom_derivatives(t, first, second);
-        SPHGRAN::catmull_rom_weights(t + h, up);
-        SPHGRAN::catmull_rom_weights(t - h, down);
-        SPHGRAN::catmull_rom_derivatives(t + h, up_first, unused);
-        SPHGRAN::catmull_rom_derivatives(t - h, down_first, unused);
-        for (int m = 0; m < 4; m++) {
-            EXPECT_NEAR(first[m], (up[m] - down[m]) / (2 * h), 1e-8) << t;
-            EXPECT_NEAR(second[m], (up_first[m] - down_first[m]) / (2 * h), 1e-7) << t;
-        }
-    }
     const double radius = 4.0, step = 2.0 * M_PI / 24.0;
     std::vector<Vec2> chain;
     for (int k = -3; k <= 3; k++)
@@ -444,9 +501,10 @@ TEST(ContactLaw, OutlineNearestPointOfAChainOnACircle)
             near.first = -1;
             ASSERT_TRUE(SPHGRAN::nearest_on_chain(p, chain.data(), (int)chain.size(), near))
                 << gap << " " << angle;
-            EXPECT_NEAR(near.signed_distance, gap, 1e-3 * radius) << gap << " " << angle;
+            EXPECT_NEAR(near.signed_distance, gap, 1e-13 * radius) << gap << " " << angle;
             const double radial = std::atan2(near.outward.y, near.outward.x);
-            EXPECT_NEAR(std::remainder(radial - angle, 2 * M_PI), 0.0, 2e-3) << gap << " " << angle;
+            EXPECT_NEAR(std::remainder(radial - angle, 2 * M_PI), 0.0, 1e-13)
+                << gap << " " << angle;
             const Vec2 r = {p.x - near.q.x, p.y - near.q.y};
             EXPECT_NEAR(r.x * near.outward.y - r.y * near.outward.x, 0.0, 1e-14)
                 << gap << " " << angle;

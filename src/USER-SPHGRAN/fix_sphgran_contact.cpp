@@ -751,13 +751,13 @@ void FixSPHGranContact::foreign_colours(const Point &point, const int *carriers,
    of another disk whose nearest particle is j
 ------------------------------------------------------------------------- */
 
-double FixSPHGranContact::colour_traction(int i, int nearest, double depth, double rate) const
+double FixSPHGranContact::colour_traction(const SurfaceMaterial &i, const SurfaceMaterial &j,
+                                          double depth, double rate) const
 {
-  const int itype = pair->particle(i).type, jtype = pair->particle(nearest).type;
-  const PenaltyParameters penalty = penalty_parameters(
-      pair->density(i), pair->sound_speed(i), pair->material(itype).E, pair->density(nearest),
-      pair->sound_speed(nearest), pair->material(jtype).E,
-      0.5 * (pair->particle_spacing(itype) + pair->particle_spacing(jtype)));
+  const PenaltyParameters penalty =
+      penalty_parameters(i.density, i.sound_speed, pair->material(i.type).E, j.density,
+                         j.sound_speed, pair->material(j.type).E,
+                         0.5 * (pair->particle_spacing(i.type) + pair->particle_spacing(j.type)));
   return contact_traction(depth, rate, penalty);
 }
 
@@ -791,8 +791,10 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
     const double touching_weight = pair->kernel(pa.type, pa.type).value(d_a);
     const int *carriers = &segment_j[segment_first[s]];
     for (int k = 1; k <= rim_points; k++) {
+      const double t = (double) k / (rim_points + 1);
+      const auto material = pair->surface_material(a, parents[2], t);
       double beta[4];
-      catmull_rom_weights((double) k / (rim_points + 1), beta);
+      catmull_rom_weights(t, beta);
       Point point = {0.0, 0.0, 0.0, 0.0};
       for (int m = 0; m < 4; m++) {
         const auto &pm = pair->particle(parents[m]);
@@ -808,11 +810,12 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
             const double depth = colour_penetration(colour, ref, d_a);
             if (depth <= 0.0) return;
             deepest = std::max(deepest, depth / d_a);
-            const double traction = colour_traction(a, nearest, depth, rate / ref.slope);
+            const double traction =
+                colour_traction(material, pair->surface_material(nearest), depth, rate / ref.slope);
             if (traction <= 0.0) return;
             const double c = share *
-                colour_force_coefficient(traction, area_factor * d_a, pa.volume, touching_weight,
-                                         0.5, ref);
+                colour_force_coefficient(traction, area_factor * d_a, material.volume,
+                                         touching_weight, 0.5, ref);
             for (int p = begin; p < end; p++) {
               if (stage_w[p] <= 0.0) continue;
               const int j = carriers[p];
@@ -978,6 +981,7 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
     Vec2 curve_a[4];
     for (int m = 0; m < 4; m++)
       curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
+    const OutlineSegment segment_a(curve_a);
     for (int run = segment_first[s]; run < segment_first[s + 1];) {
       const tagint disk = pair->particle(segment_j[run]).molecule;
       int end = run;
@@ -1004,7 +1008,7 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       // the overlap of the point at t with the chain's curve, and the node's geometry
       int hint = -1;
       auto overlap_at = [&](double t, Node &node, double &slope) {
-        node.a = catmull_rom_sample(curve_a, t);
+        node.a = outline_sample(segment_a, t);
         node.near.first = hint;    // the chain segment of the last point: a good guess
         if (!nearest_on_chain(node.a.point, chain_x, length, node.near)) {
           slope = 0.0;
@@ -1038,11 +1042,14 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
           v_q.y += node.near.beta[m] * qm.vy;
         }
         const double rate = -((v_p.x - v_q.x) * outward.x + (v_p.y - v_q.y) * outward.y);
-        const double traction = colour_traction(a, other[1], overlap, rate);
+        const auto material = pair->surface_material(a, parents[2], t[n]);
+        const double traction = colour_traction(
+            material, pair->surface_material(other[1], other[2], node.near.u), overlap, rate);
         deepest = std::max(deepest, overlap / d_a);
         if (traction <= 0.0) continue;
         const double push =
-            outline_push(traction, area_factor * d_a, w[n], pa.volume, touching_kernel, 0.5);
+            outline_push(traction, area_factor * d_a, segment_a.line_weight(w[n], node.a.tangent),
+                         material.volume, touching_kernel, 0.5);
         const double fx = push * outward.x, fy = push * outward.y;    // on x_t
         for (int m = 0; m < 4; m++) {
           rim_force[parents[m]][0] += node.a.beta[m] * fx;
@@ -1131,7 +1138,8 @@ void FixSPHGranContact::post_force_colour()
           const double depth = colour_penetration(colour, ref, d_i);
           slots[i][DEEPEST] = std::max(slots[i][DEEPEST], depth / d_i);
           if (depth <= 0.0) return;
-          const double traction = colour_traction(i, nearest, depth, rate / ref.slope);
+          const double traction = colour_traction(
+              pair->surface_material(i), pair->surface_material(nearest), depth, rate / ref.slope);
           deepest = std::max(deepest, depth / d_i);
           if (first_run && depth / d_i > deepest_start) {
             deepest_start = depth / d_i;

@@ -27,6 +27,7 @@ FixStyle(sphgran/contact,FixSPHGranContact);
 
 #include "fix.h"
 #include "sphgran_contact.h"
+#include "sphgran_material.h"
 
 #include <vector>
 
@@ -153,7 +154,8 @@ class FixSPHGranContact : public Fix {
   };
   template <class Visit>
   void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
-  double colour_traction(int i, int nearest, double depth, double rate) const;
+  double colour_traction(const SPHGRAN::SurfaceMaterial &i, const SPHGRAN::SurfaceMaterial &j,
+                         double depth, double rate) const;
   void detect_rim();
   void build_rim_segments();
   void rim_point_forces(double &ncontacts, double &couple, double &deepest);

@@ -255,7 +255,8 @@ void FixSPHGranWall::post_force(int /*vflag*/)
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const double distance = (x[i][k / 2] - position[k]) * inward_sign(k);    // inside
-      const double push = share * wall_push(i, k, distance, {vest[i][0], vest[i][1]});
+      const double push =
+          share * wall_push(pair->surface_material(i), k, distance, {vest[i][0], vest[i][1]});
       if (push <= 0.0) continue;
       const Vec2 n_w = inward[k];
       f[i][0] += push * n_w.x;
@@ -280,16 +281,17 @@ void FixSPHGranWall::post_force(int /*vflag*/)
    mirrored about the moving wall).
 ------------------------------------------------------------------------- */
 
-double FixSPHGranWall::wall_push(int i, int face, double distance, const Vec2 &velocity) const
+double FixSPHGranWall::wall_push(const SurfaceMaterial &material, int face, double distance,
+                                 const Vec2 &velocity) const
 {
-  const int itype = atom->type[i];
+  const int itype = material.type;
   const double d0 = pair->particle_spacing(itype);
   // both laws: the outline reaches the wall at distance d0/2 (the colour
   // falls with distance, so no penetration beyond)
   if (distance >= 0.5 * d0) return 0.0;
   const CubicSpline2D &kernel = pair->kernel(itype, itype);
   const PenaltyParameters penalty =
-      rigid_penalty_parameters(pair->density(i), pair->sound_speed(i), pair->material(itype).E, d0);
+      rigid_penalty_parameters(material.density, material.sound_speed, pair->material(itype).E, d0);
   const Vec2 n_w = inward[face];
   const double approach = speed[face] * inward_sign(face) - dot(velocity, n_w);
   if (mirror) {
@@ -299,7 +301,7 @@ double FixSPHGranWall::wall_push(int i, int face, double distance, const Vec2 &v
                            velocity.y + 2.0 * approach * n_w.y};
     const double traction = contact_traction(penetration(d0, d0, r_mirror, n_av),
                                              penetration_rate(velocity, v_mirror, n_av), penalty);
-    return traction * area_factor * d0 * pair->volume(i) * kernel.value(2.0 * distance);
+    return traction * area_factor * d0 * material.volume * kernel.value(2.0 * distance);
   }
   const HalfPlaneColour2D &half_plane = HalfPlaneColour2D::instance();
   const ColourReference ref = {half_plane.colour(0.5 * d0 * kernel.inv_h),
@@ -307,7 +309,7 @@ double FixSPHGranWall::wall_push(int i, int face, double distance, const Vec2 &v
   const double slope = half_plane.line_density(distance * kernel.inv_h) * kernel.inv_h;
   const double depth = colour_penetration(half_plane.colour(distance * kernel.inv_h), ref, d0);
   const double traction = contact_traction(depth, approach * slope / ref.slope, penalty);
-  return colour_force_coefficient(traction, area_factor * d0, pair->volume(i), kernel.value(d0),
+  return colour_force_coefficient(traction, area_factor * d0, material.volume, kernel.value(d0),
                                   1.0, ref) *
       slope;
 }
@@ -347,6 +349,7 @@ void FixSPHGranWall::segment_pushes()
     const double d0 = pair->particle_spacing(itype);
     Vec2 curve[4];
     for (int m = 0; m < 4; m++) curve[m] = {x[parents[m]][0], x[parents[m]][1]};
+    const OutlineSegment segment(curve);
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const int axis = k / 2;
@@ -358,7 +361,7 @@ void FixSPHGranWall::segment_pushes()
       int nnodes = 0;
       if (outline) {
         auto overlap_at = [&](double tn, double &slope) {
-          const CurveSample sample = catmull_rom_sample(curve, tn);
+          const CurveSample sample = outline_sample(segment, tn);
           slope = -(axis == 0 ? sample.tangent.x : sample.tangent.y) * sign;
           return 0.5 * d0 - height(sample.point);
         };
@@ -371,11 +374,14 @@ void FixSPHGranWall::segment_pushes()
       }
       if (nnodes == 0) continue;
       const Vec2 n_w = inward[k];
-      const PenaltyParameters penalty = rigid_penalty_parameters(
-          pair->density(a), pair->sound_speed(a), pair->material(itype).E, d0);
       const double touching_kernel = pair->kernel(itype, itype).value(d0);
       for (int n = 0; n < nnodes; n++) {
-        const CurveSample sample = catmull_rom_sample(curve, t[n]);
+        const auto material = pair->surface_material(a, parents[2], t[n]);
+        CurveSample sample;
+        if (outline)
+          sample = outline_sample(segment, t[n]);
+        else
+          sample.point = catmull_rom_point(curve, t[n], sample.beta);
         Vec2 velocity = {0.0, 0.0};
         for (int m = 0; m < 4; m++) {
           velocity.x += sample.beta[m] * vest[parents[m]][0];
@@ -384,12 +390,14 @@ void FixSPHGranWall::segment_pushes()
         double push;
         if (outline) {
           const double approach = speed[k] * sign - dot(velocity, n_w);
+          const PenaltyParameters penalty = rigid_penalty_parameters(
+              material.density, material.sound_speed, pair->material(itype).E, d0);
           const double traction =
               contact_traction(0.5 * d0 - height(sample.point), approach, penalty);
-          push =
-              outline_push(traction, area_factor * d0, w[n], pair->volume(a), touching_kernel, 1.0);
+          push = outline_push(traction, area_factor * d0, segment.line_weight(w[n], sample.tangent),
+                              material.volume, touching_kernel, 1.0);
         } else {
-          push = w[n] * wall_push(a, k, height(sample.point), velocity);
+          push = w[n] * wall_push(material, k, height(sample.point), velocity);
         }
         if (push <= 0.0) continue;
         for (int m = 0; m < 4; m++) {

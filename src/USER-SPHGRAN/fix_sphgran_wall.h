@@ -28,6 +28,7 @@ FixStyle(sphgran/wall,FixSPHGranWall);
 #include "fix.h"
 
 #include "sphgran_contact.h"
+#include "sphgran_material.h"
 
 #include <string>
 #include <utility>
@@ -89,7 +90,8 @@ class FixSPHGranWall : public Fix {
 
   void update_positions(bool first);
   void check_placement();
-  double wall_push(int i, int face, double distance, const SPHGRAN::Vec2 &velocity) const;
+  double wall_push(const SPHGRAN::SurfaceMaterial &material, int face, double distance,
+                   const SPHGRAN::Vec2 &velocity) const;
   void segment_pushes();
 };
 

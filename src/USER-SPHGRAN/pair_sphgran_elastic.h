@@ -83,6 +83,21 @@ class PairSPHGranElastic : public Pair {
   double sound_speed(int i) const { return stress_terms[NSTRESS_RECORD * i + SOUND_SLOT]; }
   double density(int i) const { return stress_terms[NSTRESS_RECORD * i + DENSITY_SLOT]; }
   double volume(int i) const { return particles[i].volume; }
+  // what the contact laws read of a surface point: a particle's state, or
+  // that of the point at fraction t of the way from rim particle a to its
+  // neighbour b, linear in t (a segment's points do not depend on which
+  // of its ends owns it: a law that took the owner's state would push
+  // harder on one side of every contact and spin the disks one way)
+  SPHGRAN::SurfaceMaterial surface_material(int i) const
+  {
+    return {density(i), sound_speed(i), volume(i), particles[i].type};
+  }
+  SPHGRAN::SurfaceMaterial surface_material(int a, int b, double t) const
+  {
+    return {(1.0 - t) * density(a) + t * density(b),
+            (1.0 - t) * sound_speed(a) + t * sound_speed(b), (1.0 - t) * volume(a) + t * volume(b),
+            particles[a].type};
+  }
   const SPHGRAN::CubicSpline2D &kernel(int itype, int jtype) const
   {
     return kernels[itype * ntypes_plus_one + jtype];

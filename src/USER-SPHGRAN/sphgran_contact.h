@@ -244,76 +244,185 @@ inline void catmull_rom_weights(double t, double beta[4])
   beta[3] = 0.5 * (-t2 + t3);
 }
 
-// The outline law (fix sphgran/contact normal outline, a reading beyond the
-// paper that keeps Eq. 36's penalty and Eq. 42-43's damping). A disk's
-// outline is the Catmull-Rom curve through its rim particles (above) offset
-// by d/2; two outlines overlap by (d_A + d_B)/2 - s, s the signed distance
-// (negative inside) of a point of A's curve from B's curve. Each rim segment
-// of A integrates the Eq. 36 traction of that overlap along itself over the
-// parts where it overlaps (penetrating_nodes), with half of it (B's segments
-// do the same against A); at each node the force acts on the line through
-// the point and its nearest point of B's curve, spread by the curves'
-// weights over the four particles of each (momenta exact; elastic part the
-// gradient of the overlap energy, so that sliding gains nothing; no couple
-// about a disk's centre beyond its curve's departure from a circle).
-inline void catmull_rom_derivatives(double t, double first[4], double second[4])
+// the rim point at t between c[1] and c[2], with its weights
+inline Vec2 catmull_rom_point(const Vec2 c[4], double t, double beta[4])
 {
-  const double t2 = t * t;
-  first[0] = 0.5 * (-1.0 + 4.0 * t - 3.0 * t2);
-  first[1] = 0.5 * (-10.0 * t + 9.0 * t2);
-  first[2] = 0.5 * (1.0 + 8.0 * t - 9.0 * t2);
-  first[3] = 0.5 * (-2.0 * t + 3.0 * t2);
-  second[0] = 2.0 - 3.0 * t;
-  second[1] = -5.0 + 9.0 * t;
-  second[2] = 4.0 - 9.0 * t;
-  second[3] = -1.0 + 3.0 * t;
+  catmull_rom_weights(t, beta);
+  Vec2 point = {0.0, 0.0};
+  for (int m = 0; m < 4; m++) {
+    point.x += beta[m] * c[m].x;
+    point.y += beta[m] * c[m].y;
+  }
+  return point;
 }
 
-// the point of the Catmull-Rom curve through c[0..3] at t, its derivative
-// in t and the weights of the four particles
+// The outline law (fix sphgran/contact normal outline, a reading beyond the
+// paper that keeps Eq. 36's penalty and Eq. 42-43's damping). A disk's
+// outline is a curve through its rim particles (OutlineSegment, below)
+// offset by d/2; two outlines overlap by (d_A + d_B)/2 - s, s the signed
+// distance (negative inside) of a point of A's curve from B's curve. Each
+// rim segment of A integrates the Eq. 36 traction of that overlap along
+// itself over the parts where it overlaps (penetrating_nodes), with half of
+// it (B's segments do the same against A); at each node the force acts on
+// the line through the point and its nearest point of B's curve, spread by
+// the curves' weights over the four particles of each (momenta exact; no
+// couple about a disk's centre beyond its curve's departure from a circle,
+// which is none for a round disk).
+//
+// The curve of the segment between rim particles c1 and c2 (neighbours c0,
+// c3) blends two circular arcs over the chord c1 c2: the arc of the circle
+// through c0, c1, c2 and that of the circle through c1, c2, c3, each a
+// height over the chord, h(t) = kappa L^2 t (1 - t) / (sqrt(1 - kappa^2 x^2)
+// + sqrt(1 - kappa^2 L^2 / 4)), x = L (t - 1/2) (no division by the radius:
+// a straight rim is kappa = 0), blended as (1 - t) h_1 + t h_2. Rim particles
+// on a circle give that circle exactly, whatever their spacing and the
+// registration of two disks (a Catmull-Rom cubic's normal turns away from
+// the radius by up to 2e-3 rad on a 24-particle rim: a torque of 2e-3 F_n R
+// on 37-particle disks, which spun a packing's disks); neighbouring segments
+// share the tangent at their common particle (the tangent of the circle
+// through it and its two neighbours). The curve is not linear in the
+// particles, so a node's weights are the Catmull-Rom weights corrected by
+// the least change that reproduces the curve's point (sum 1, first moment
+// the point: the force and its moment are those of the force at the point).
+class OutlineSegment {
+ public:
+  explicit OutlineSegment(const Vec2 c[4]) : origin(c[1])
+  {
+    chord = {c[2].x - c[1].x, c[2].y - c[1].y};
+    length = std::sqrt(dot(chord, chord));
+    // outward for a counter-clockwise outline: to the right of the chord
+    normal = {chord.y / length, -chord.x / length};
+    kappa[0] = menger_curvature(c[0], c[1], c[2]);
+    kappa[1] = menger_curvature(c[1], c[2], c[3]);
+    for (int arc = 0; arc < 2; arc++) {
+      // at most a half circle over the chord (kappa L / 2 is the sine of
+      // the angle at the third particle: a sane rim is far below 1)
+      const double limit = (1.0 - 1.0e-9) * 2.0 / length;
+      kappa[arc] = std::min(std::max(kappa[arc], -limit), limit);
+      end_root[arc] = std::sqrt(1.0 - 0.25 * kappa[arc] * kappa[arc] * length * length);
+    }
+    for (int m = 0; m < 4; m++) relative[m] = {c[m].x - origin.x, c[m].y - origin.y};
+  }
+
+  // the point at t (0 at c1, 1 at c2), its first and second derivatives in t
+  void evaluate(double t, Vec2 &point, Vec2 &first, Vec2 &second) const
+  {
+    double h[2], dh[2], ddh[2];
+    for (int arc = 0; arc < 2; arc++) arc_height(arc, t, h[arc], dh[arc], ddh[arc]);
+    const double height = (1.0 - t) * h[0] + t * h[1];
+    const double slope = h[1] - h[0] + (1.0 - t) * dh[0] + t * dh[1];
+    const double bend = 2.0 * (dh[1] - dh[0]) + (1.0 - t) * ddh[0] + t * ddh[1];
+    point = {origin.x + t * chord.x + height * normal.x,
+             origin.y + t * chord.y + height * normal.y};
+    first = {chord.x + slope * normal.x, chord.y + slope * normal.y};
+    second = {bend * normal.x, bend * normal.y};
+  }
+
+  // weights of the four particles that sum to 1 and place the point:
+  // sum_m beta_m c_m = point (Catmull-Rom's, plus the least-squares change
+  // delta beta_m = y_m . S^-1 d with y_m = c_m - mean, S = sum y_m y_m^T and
+  // d the curve's departure from the cubic)
+  void weights(double t, const Vec2 &point, double beta[4]) const
+  {
+    catmull_rom_weights(t, beta);
+    Vec2 mean = {0.0, 0.0}, d = {point.x - origin.x, point.y - origin.y};
+    for (int m = 0; m < 4; m++) {
+      mean.x += 0.25 * relative[m].x;
+      mean.y += 0.25 * relative[m].y;
+      d.x -= beta[m] * relative[m].x;
+      d.y -= beta[m] * relative[m].y;
+    }
+    double sxx = 0.0, sxy = 0.0, syy = 0.0;
+    Vec2 y[4];
+    for (int m = 0; m < 4; m++) {
+      y[m] = {relative[m].x - mean.x, relative[m].y - mean.y};
+      sxx += y[m].x * y[m].x;
+      sxy += y[m].x * y[m].y;
+      syy += y[m].y * y[m].y;
+    }
+    const double determinant = sxx * syy - sxy * sxy;
+    if (determinant <= 1.0e-12 * (sxx + syy) * (sxx + syy))
+      return;    // collinear: the cubic is the curve
+    const Vec2 mu = {(syy * d.x - sxy * d.y) / determinant, (sxx * d.y - sxy * d.x) / determinant};
+    for (int m = 0; m < 4; m++) beta[m] += dot(y[m], mu);
+  }
+
+  // the fraction of the segment's line at a node of weight `parameter_weight`
+  // in t where the curve's tangent is `tangent`: the line density is
+  // uniform along the curve, not in t (whose speed varies by 1.5% along a
+  // segment of an 18-particle rim), so that the load of a round disk does
+  // not depend on its registration. The segment's length is taken as the
+  // mean of its two arcs' (exact on a circle).
+  double line_weight(double parameter_weight, const Vec2 &tangent) const
+  {
+    double arcs = 0.0;
+    for (int arc = 0; arc < 2; arc++) {
+      const double half_angle_sine = 0.5 * kappa[arc] * length;
+      arcs += std::fabs(half_angle_sine) > 1.0e-8 ? std::asin(half_angle_sine) / half_angle_sine
+                                                  : 1.0;
+    }
+    return parameter_weight * std::sqrt(dot(tangent, tangent)) / (0.5 * arcs * length);
+  }
+
+  // signed curvature of the circle through a, b, c (positive when the path
+  // turns left, as a counter-clockwise outline does)
+  static double menger_curvature(const Vec2 &a, const Vec2 &b, const Vec2 &c)
+  {
+    const Vec2 ab = {b.x - a.x, b.y - a.y}, bc = {c.x - b.x, c.y - b.y},
+               ac = {c.x - a.x, c.y - a.y};
+    const double lengths = std::sqrt(dot(ab, ab) * dot(bc, bc) * dot(ac, ac));
+    return lengths > 0.0 ? 2.0 * (ab.x * bc.y - ab.y * bc.x) / lengths : 0.0;
+  }
+
+ private:
+  // height of arc `arc` over the chord at t, and its derivatives in t
+  void arc_height(int arc, double t, double &h, double &dh, double &ddh) const
+  {
+    const double k = kappa[arc], x = length * (t - 0.5);
+    const double root = std::sqrt(std::max(1.0 - k * k * x * x, 1.0e-12));
+    const double g = length * length * t * (1.0 - t), dg = length * length * (1.0 - 2.0 * t),
+                 ddg = -2.0 * length * length;
+    const double D = root + end_root[arc], dD = -k * k * length * x / root,
+                 ddD = -k * k * length * length / (root * root * root);
+    h = k * g / D;
+    dh = k * (dg * D - g * dD) / (D * D);
+    ddh = k *
+        (ddg / D - 2.0 * dg * dD / (D * D) - g * ddD / (D * D) + 2.0 * g * dD * dD / (D * D * D));
+  }
+
+  Vec2 origin, chord, normal, relative[4];
+  double length, kappa[2], end_root[2];
+};
+
+// the point of the outline through c[0..3] at t, its derivative in t and
+// the weights of the four particles
 struct CurveSample {
   Vec2 point, tangent;
   double beta[4];
 };
 
-inline CurveSample catmull_rom_sample(const Vec2 c[4], double t)
+inline CurveSample outline_sample(const OutlineSegment &segment, double t)
 {
   CurveSample sample;
-  double along[4], unused[4];
-  catmull_rom_weights(t, sample.beta);
-  catmull_rom_derivatives(t, along, unused);
-  sample.point = sample.tangent = {0.0, 0.0};
-  for (int m = 0; m < 4; m++) {
-    sample.point.x += sample.beta[m] * c[m].x;
-    sample.point.y += sample.beta[m] * c[m].y;
-    sample.tangent.x += along[m] * c[m].x;
-    sample.tangent.y += along[m] * c[m].y;
-  }
+  Vec2 unused;
+  segment.evaluate(t, sample.point, sample.tangent, unused);
+  segment.weights(t, sample.point, sample.beta);
   return sample;
 }
 
-// the parameter u of the point of the Catmull-Rom curve through c[0..3]
-// (between c[1] and c[2]) nearest to p: Newton on (q(u) - p) . q'(u) = 0
-// from the projection on the chord, to convergence (so that the result does
-// not depend on where it started); may leave [0, 1] when the nearest point
-// lies on a neighbouring segment
-inline double nearest_curve_parameter(const Vec2 &p, const Vec2 c[4])
+// the parameter u of the point of the outline segment (between c[1] and
+// c[2]) nearest to p: Newton on (q(u) - p) . q'(u) = 0 from the projection
+// on the chord, to convergence (so that the result does not depend on where
+// it started); may leave [0, 1] when the nearest point lies on a
+// neighbouring segment
+inline double nearest_curve_parameter(const Vec2 &p, const OutlineSegment &segment, const Vec2 c[4])
 {
   const Vec2 chord = {c[2].x - c[1].x, c[2].y - c[1].y};
   double u = ((p.x - c[1].x) * chord.x + (p.y - c[1].y) * chord.y) / dot(chord, chord);
   for (int iteration = 0; iteration < 8; iteration++) {
-    double beta[4], first[4], second[4];
-    catmull_rom_weights(u, beta);
-    catmull_rom_derivatives(u, first, second);
-    Vec2 q = {-p.x, -p.y}, dq = {0.0, 0.0}, ddq = {0.0, 0.0};
-    for (int m = 0; m < 4; m++) {
-      q.x += beta[m] * c[m].x;
-      q.y += beta[m] * c[m].y;
-      dq.x += first[m] * c[m].x;
-      dq.y += first[m] * c[m].y;
-      ddq.x += second[m] * c[m].x;
-      ddq.y += second[m] * c[m].y;
-    }
+    Vec2 q, dq, ddq;
+    segment.evaluate(u, q, dq, ddq);
+    q = {q.x - p.x, q.y - p.y};
     const double curvature_term = dot(dq, dq) + dot(q, ddq);
     if (curvature_term <= 0.0) break;    // beyond the centre of curvature: keep the estimate
     const double step = dot(q, dq) / curvature_term;
@@ -325,7 +434,7 @@ inline double nearest_curve_parameter(const Vec2 &p, const Vec2 c[4])
 
 // The point of a chain's curve nearest to p. The chain is a disk's rim
 // particles in the order of its outline (counter-clockwise, length >= 4);
-// its curve is the Catmull-Rom curve through them. first (in/out) picks the
+// its curve is the outline through them (OutlineSegment). first (in/out) picks the
 // chain segment (first + 1, first + 2): on entry a guess (< 0: the side of
 // the nearest chain particle on which p lies), on return the one used. q
 // and its weights beta on chain[first..first + 3]; outward the unit vector
@@ -349,7 +458,7 @@ inline int nearest_chain_particle(const Vec2 &p, const Vec2 *chain, int length)
 struct ChainPoint {
   Vec2 q, outward;
   double beta[4];
-  double signed_distance;
+  double signed_distance, u;    // u: q's parameter on its segment (first + 1, first + 2)
   int first;
 };
 
@@ -367,7 +476,7 @@ inline bool nearest_on_chain(const Vec2 &p, const Vec2 *chain, int length, Chain
   double u = 0.0;
   for (int attempt = 0; attempt < 3; attempt++) {
     if (first < 0 || first + 3 >= length) return false;
-    u = nearest_curve_parameter(p, chain + first);
+    u = nearest_curve_parameter(p, OutlineSegment(chain + first), chain + first);
     if (u < 0.0 && first > 0)
       first--;
     else if (u > 1.0 && first + 4 < length)
@@ -375,7 +484,8 @@ inline bool nearest_on_chain(const Vec2 &p, const Vec2 *chain, int length, Chain
     else
       break;
   }
-  const CurveSample sample = catmull_rom_sample(chain + first, std::min(std::max(u, 0.0), 1.0));
+  out.u = std::min(std::max(u, 0.0), 1.0);
+  const CurveSample sample = outline_sample(OutlineSegment(chain + first), out.u);
   for (int m = 0; m < 4; m++) out.beta[m] = sample.beta[m];
   out.q = sample.point;
   const Vec2 &tangent = sample.tangent;

@@ -94,6 +94,13 @@ struct MieGrueneisen {
   }
 };
 
+// what the contact laws read of a surface point's material (a particle's,
+// or interpolated along a rim segment): density, sound speed, volume, type
+struct SurfaceMaterial {
+  double density, sound_speed, volume;
+  int type;
+};
+
 }    // namespace SPHGRAN
 
 #endif
