@@ -499,7 +499,8 @@ TEST(ContactLaw, OutlineNearestPointOfAChainOnACircle)
             const Vec2 p = {(radius + gap) * std::cos(angle), (radius + gap) * std::sin(angle)};
             SPHGRAN::ChainPoint near;
             near.first = -1;
-            ASSERT_TRUE(SPHGRAN::nearest_on_chain(p, chain.data(), (int)chain.size(), near))
+            ASSERT_TRUE(SPHGRAN::nearest_on_chain(
+                p, SPHGRAN::OutlineChain(chain.data(), (int)chain.size()), near))
                 << gap << " " << angle;
             EXPECT_NEAR(near.signed_distance, gap, 1e-13 * radius) << gap << " " << angle;
             const double radial = std::atan2(near.outward.y, near.outward.x);
@@ -517,7 +518,8 @@ TEST(ContactLaw, OutlineNearestPointOfAChainOnACircle)
                 if (guess < 0 || guess + 3 >= (int)chain.size()) continue;
                 SPHGRAN::ChainPoint again;
                 again.first = guess;
-                ASSERT_TRUE(SPHGRAN::nearest_on_chain(p, chain.data(), (int)chain.size(), again));
+                ASSERT_TRUE(SPHGRAN::nearest_on_chain(
+                    p, SPHGRAN::OutlineChain(chain.data(), (int)chain.size()), again));
                 EXPECT_NEAR(again.q.x, near.q.x, 1e-14);
                 EXPECT_NEAR(again.q.y, near.q.y, 1e-14);
             }
@@ -526,7 +528,8 @@ TEST(ContactLaw, OutlineNearestPointOfAChainOnACircle)
     const Vec2 beyond = {radius * std::cos(5 * step), radius * std::sin(5 * step)};
     SPHGRAN::ChainPoint none;
     none.first = -1;
-    EXPECT_FALSE(SPHGRAN::nearest_on_chain(beyond, chain.data(), (int)chain.size(), none));
+    EXPECT_FALSE(SPHGRAN::nearest_on_chain(
+        beyond, SPHGRAN::OutlineChain(chain.data(), (int)chain.size()), none));
 }
 
 // The outline law's quadrature: for an overlap that is a parabola in t

@@ -994,6 +994,7 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       Vec2 chain_x[MAX_CHAIN];
       for (int k = 0; k < length; k++)
         chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
+      const OutlineChain outline_b(chain_x, length);
       // a cheap estimate first: the height of a and b over the tangent line
       // of the nearest chain particle (its normal of the last build); the
       // curve departs from that line by less than 0.1 d within half a spacing
@@ -1007,10 +1008,12 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         continue;
       // the overlap of the point at t with the chain's curve, and the node's geometry
       int hint = -1;
-      auto overlap_at = [&](double t, Node &node, double &slope) {
-        node.a = outline_sample(segment_a, t);
+      // (the particles' weights only where a node's force is applied)
+      auto overlap_at = [&](double t, Node &node, double &slope, bool with_weights) {
+        segment_a.evaluate(t, node.a.point, node.a.tangent);
+        if (with_weights) segment_a.weights(t, node.a.point, node.a.beta);
         node.near.first = hint;    // the chain segment of the last point: a good guess
-        if (!nearest_on_chain(node.a.point, chain_x, length, node.near)) {
+        if (!nearest_on_chain(node.a.point, outline_b, node.near, with_weights)) {
           slope = 0.0;
           return -std::numeric_limits<double>::max();
         }
@@ -1022,14 +1025,14 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       double t[OUTLINE_MAX_NODES], w[OUTLINE_MAX_NODES];
       const int nnodes = penetrating_nodes(
           [&](double tn, double &slope) {
-            return overlap_at(tn, scratch, slope);
+            return overlap_at(tn, scratch, slope, false);
           },
           RIM_SKIP * d_a, t, w);
       double total_x = 0.0, total_y = 0.0, where_x = 0.0, where_y = 0.0, weight = 0.0;
       for (int n = 0; n < nnodes; n++) {
         Node node;
         double slope;
-        const double overlap = overlap_at(t[n], node, slope);
+        const double overlap = overlap_at(t[n], node, slope, true);
         if (overlap <= 0.0) continue;
         Vec2 v_p = {0.0, 0.0}, v_q = {0.0, 0.0};
         const int *other = chain + node.near.first;

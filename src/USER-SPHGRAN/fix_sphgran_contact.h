@@ -122,7 +122,7 @@ class FixSPHGranContact : public Fix {
   // rim segments are skipped where both ends are this far out (in d)
   static constexpr double RIM_SKIP = 0.15;
   // rim particles of one disk near one segment (outline law)
-  static constexpr int MAX_CHAIN = 32;
+  static constexpr int MAX_CHAIN = SPHGRAN::OUTLINE_MAX_CHAIN;
   std::vector<double> reference_colour, reference_slope, reference_diameter;
   SPHGRAN::ColourReference reference_of(tagint disk) const
   {

@@ -361,7 +361,8 @@ void FixSPHGranWall::segment_pushes()
       int nnodes = 0;
       if (outline) {
         auto overlap_at = [&](double tn, double &slope) {
-          const CurveSample sample = outline_sample(segment, tn);
+          CurveSample sample;
+          segment.evaluate(tn, sample.point, sample.tangent);
           slope = -(axis == 0 ? sample.tangent.x : sample.tangent.y) * sign;
           return 0.5 * d0 - height(sample.point);
         };

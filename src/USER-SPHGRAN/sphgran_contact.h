@@ -286,6 +286,7 @@ inline Vec2 catmull_rom_point(const Vec2 c[4], double t, double beta[4])
 // the point: the force and its moment are those of the force at the point).
 class OutlineSegment {
  public:
+  OutlineSegment() = default;
   explicit OutlineSegment(const Vec2 c[4]) : origin(c[1])
   {
     chord = {c[2].x - c[1].x, c[2].y - c[1].y};
@@ -308,14 +309,18 @@ class OutlineSegment {
   void evaluate(double t, Vec2 &point, Vec2 &first, Vec2 &second) const
   {
     double h[2], dh[2], ddh[2];
-    for (int arc = 0; arc < 2; arc++) arc_height(arc, t, h[arc], dh[arc], ddh[arc]);
-    const double height = (1.0 - t) * h[0] + t * h[1];
-    const double slope = h[1] - h[0] + (1.0 - t) * dh[0] + t * dh[1];
+    for (int arc = 0; arc < 2; arc++) arc_height<true>(arc, t, h[arc], dh[arc], ddh[arc]);
     const double bend = 2.0 * (dh[1] - dh[0]) + (1.0 - t) * ddh[0] + t * ddh[1];
-    point = {origin.x + t * chord.x + height * normal.x,
-             origin.y + t * chord.y + height * normal.y};
-    first = {chord.x + slope * normal.x, chord.y + slope * normal.y};
+    place(t, h, dh, point, first);
     second = {bend * normal.x, bend * normal.y};
+  }
+
+  // the point at t and its derivative in t
+  void evaluate(double t, Vec2 &point, Vec2 &first) const
+  {
+    double h[2], dh[2], unused;
+    for (int arc = 0; arc < 2; arc++) arc_height<false>(arc, t, h[arc], dh[arc], unused);
+    place(t, h, dh, point, first);
   }
 
   // weights of the four particles that sum to 1 and place the point:
@@ -364,6 +369,21 @@ class OutlineSegment {
     return parameter_weight * std::sqrt(dot(tangent, tangent)) / (0.5 * arcs * length);
   }
 
+  // the parameter of the point nearest to p of the circle of the segment's
+  // mean curvature through its ends (the curve itself where the rim is a
+  // circle, since t is linear in the distance along the chord): a start for
+  // the nearest-point search that is exact on a circle
+  double circle_parameter(const Vec2 &p) const
+  {
+    const double k = 0.5 * (kappa[0] + kappa[1]);
+    const Vec2 r = {p.x - origin.x - 0.5 * chord.x, p.y - origin.y - 0.5 * chord.y};
+    const double along = (r.x * chord.x + r.y * chord.y) / length, across = dot(r, normal);
+    const double centre_cosine = std::sqrt(std::max(1.0 - 0.25 * k * k * length * length, 0.0));
+    const double radial = std::sqrt(k * k * along * along +
+                                    (k * across + centre_cosine) * (k * across + centre_cosine));
+    return radial > 0.0 ? 0.5 + along / (length * radial) : 0.5;
+  }
+
   // signed curvature of the circle through a, b, c (positive when the path
   // turns left, as a counter-clockwise outline does)
   static double menger_curvature(const Vec2 &a, const Vec2 &b, const Vec2 &c)
@@ -376,18 +396,33 @@ class OutlineSegment {
 
  private:
   // height of arc `arc` over the chord at t, and its derivatives in t
+  // (the second only when asked)
+  template <bool SECOND>
   void arc_height(int arc, double t, double &h, double &dh, double &ddh) const
   {
-    const double k = kappa[arc], x = length * (t - 0.5);
+    const double k = kappa[arc], x = length * (t - 0.5), l2 = length * length;
     const double root = std::sqrt(std::max(1.0 - k * k * x * x, 1.0e-12));
-    const double g = length * length * t * (1.0 - t), dg = length * length * (1.0 - 2.0 * t),
-                 ddg = -2.0 * length * length;
-    const double D = root + end_root[arc], dD = -k * k * length * x / root,
-                 ddD = -k * k * length * length / (root * root * root);
-    h = k * g / D;
-    dh = k * (dg * D - g * dD) / (D * D);
-    ddh = k *
-        (ddg / D - 2.0 * dg * dD / (D * D) - g * ddD / (D * D) + 2.0 * g * dD * dD / (D * D * D));
+    const double inv_root = 1.0 / root, inv_d = 1.0 / (root + end_root[arc]);
+    const double g = l2 * t * (1.0 - t), dg = l2 * (1.0 - 2.0 * t);
+    const double dd = -k * k * length * x * inv_root;    // of the denominator
+    h = k * g * inv_d;
+    dh = k * (dg - g * dd * inv_d) * inv_d;
+    if (SECOND) {
+      const double ddd = -k * k * l2 * inv_root * inv_root * inv_root;
+      ddh = k *
+          (-2.0 * l2 - 2.0 * dg * dd * inv_d - g * ddd * inv_d +
+           2.0 * g * dd * dd * inv_d * inv_d) *
+          inv_d;
+    }
+  }
+
+  void place(double t, const double h[2], const double dh[2], Vec2 &point, Vec2 &first) const
+  {
+    const double height = (1.0 - t) * h[0] + t * h[1];
+    const double slope = h[1] - h[0] + (1.0 - t) * dh[0] + t * dh[1];
+    point = {origin.x + t * chord.x + height * normal.x,
+             origin.y + t * chord.y + height * normal.y};
+    first = {chord.x + slope * normal.x, chord.y + slope * normal.y};
   }
 
   Vec2 origin, chord, normal, relative[4];
@@ -404,21 +439,19 @@ struct CurveSample {
 inline CurveSample outline_sample(const OutlineSegment &segment, double t)
 {
   CurveSample sample;
-  Vec2 unused;
-  segment.evaluate(t, sample.point, sample.tangent, unused);
+  segment.evaluate(t, sample.point, sample.tangent);
   segment.weights(t, sample.point, sample.beta);
   return sample;
 }
 
 // the parameter u of the point of the outline segment (between c[1] and
-// c[2]) nearest to p: Newton on (q(u) - p) . q'(u) = 0 from the projection
-// on the chord, to convergence (so that the result does not depend on where
-// it started); may leave [0, 1] when the nearest point lies on a
-// neighbouring segment
-inline double nearest_curve_parameter(const Vec2 &p, const OutlineSegment &segment, const Vec2 c[4])
+// c[2]) nearest to p: Newton on (q(u) - p) . q'(u) = 0 from the nearest
+// point of the segment's circle (circle_parameter), to convergence (so that the
+// result does not depend on where it started); may leave [0, 1] when the
+// nearest point lies on a neighbouring segment
+inline double nearest_curve_parameter(const Vec2 &p, const OutlineSegment &segment)
 {
-  const Vec2 chord = {c[2].x - c[1].x, c[2].y - c[1].y};
-  double u = ((p.x - c[1].x) * chord.x + (p.y - c[1].y) * chord.y) / dot(chord, chord);
+  double u = segment.circle_parameter(p);
   for (int iteration = 0; iteration < 8; iteration++) {
     Vec2 q, dq, ddq;
     segment.evaluate(u, q, dq, ddq);
@@ -427,17 +460,47 @@ inline double nearest_curve_parameter(const Vec2 &p, const OutlineSegment &segme
     if (curvature_term <= 0.0) break;    // beyond the centre of curvature: keep the estimate
     const double step = dot(q, dq) / curvature_term;
     u -= step;
-    if (std::fabs(step) < 1.0e-11) break;    // quadratic convergence: u is at round-off
+    // quadratic convergence: after a step below 1e-7 the error left is of
+    // the order of its square, at round-off
+    if (std::fabs(step) < 1.0e-7) break;
   }
   return u;
 }
+
+// A disk's rim particles in the order of its outline (counter-clockwise),
+// with the outline segments between them built when first asked for (the
+// nearest-point search asks for the same few many times per step)
+constexpr int OUTLINE_MAX_CHAIN = 32;
+
+class OutlineChain {
+ public:
+  OutlineChain(const Vec2 *points, int count) : x(points), length(count)
+  {
+    for (int k = 0; k < count; k++) built[k] = false;
+  }
+  // the segment between particles first + 1 and first + 2
+  const OutlineSegment &segment(int first) const
+  {
+    if (!built[first]) {
+      segments[first] = OutlineSegment(x + first);
+      built[first] = true;
+    }
+    return segments[first];
+  }
+  const Vec2 *const x;
+  const int length;
+
+ private:
+  mutable OutlineSegment segments[OUTLINE_MAX_CHAIN];
+  mutable bool built[OUTLINE_MAX_CHAIN];
+};
 
 // The point of a chain's curve nearest to p. The chain is a disk's rim
 // particles in the order of its outline (counter-clockwise, length >= 4);
 // its curve is the outline through them (OutlineSegment). first (in/out) picks the
 // chain segment (first + 1, first + 2): on entry a guess (< 0: the side of
 // the nearest chain particle on which p lies), on return the one used. q
-// and its weights beta on chain[first..first + 3]; outward the unit vector
+// and its weights beta on chain[first..first + 3] (with_weights); outward the unit vector
 // along the line from q to p that points out of the disk (the disk's
 // outward normal at q where q is p's foot); signed_distance of p along it
 // (negative inside). False where the nearest point lies beyond the chain.
@@ -458,12 +521,16 @@ inline int nearest_chain_particle(const Vec2 &p, const Vec2 *chain, int length)
 struct ChainPoint {
   Vec2 q, outward;
   double beta[4];
-  double signed_distance, u;    // u: q's parameter on its segment (first + 1, first + 2)
-  int first;
+  double signed_distance = 0.0,
+         u = -1.0;    // u: q's parameter on its segment (first + 1, first + 2)
+  int first = -1;
 };
 
-inline bool nearest_on_chain(const Vec2 &p, const Vec2 *chain, int length, ChainPoint &out)
+inline bool nearest_on_chain(const Vec2 &p, const OutlineChain &outline, ChainPoint &out,
+                             bool with_weights = true)
 {
+  const Vec2 *chain = outline.x;
+  const int length = outline.length;
   int first = out.first;
   if (first < 0) {
     const int nearest = nearest_chain_particle(p, chain, length);
@@ -473,22 +540,25 @@ inline bool nearest_on_chain(const Vec2 &p, const Vec2 *chain, int length, Chain
         (p.y - chain[nearest].y) * (ahead.y - behind.y);
     first = side >= 0.0 ? nearest - 1 : nearest - 2;
   }
-  double u = 0.0;
-  for (int attempt = 0; attempt < 3; attempt++) {
-    if (first < 0 || first + 3 >= length) return false;
-    u = nearest_curve_parameter(p, OutlineSegment(chain + first), chain + first);
-    if (u < 0.0 && first > 0)
-      first--;
-    else if (u > 1.0 && first + 4 < length)
-      first++;
-    else
-      break;
+  if (first < 0 || first + 3 >= length) return false;
+  // on to a neighbouring segment while the nearest point lies beyond this
+  // one's ends, but not back to the one just left: there the nearest point
+  // is the particle they share (u, clamped, always belongs to `first`)
+  double u = nearest_curve_parameter(p, outline.segment(first));
+  for (int shift = 0, previous = -1; shift < 2; shift++) {
+    const int next = u < 0.0 && first > 0 ? first - 1
+        : u > 1.0 && first + 4 < length   ? first + 1
+                                          : first;
+    if (next == first || next == previous) break;
+    previous = first;
+    first = next;
+    u = nearest_curve_parameter(p, outline.segment(first));
   }
+  const OutlineSegment &segment = outline.segment(first);
   out.u = std::min(std::max(u, 0.0), 1.0);
-  const CurveSample sample = outline_sample(OutlineSegment(chain + first), out.u);
-  for (int m = 0; m < 4; m++) out.beta[m] = sample.beta[m];
-  out.q = sample.point;
-  const Vec2 &tangent = sample.tangent;
+  Vec2 tangent;
+  segment.evaluate(out.u, out.q, tangent);
+  if (with_weights) segment.weights(out.u, out.q, out.beta);
   out.first = first;
   // the line through q and p (a force along it exerts no couple); the
   // tangent only says which way is out (the curve runs counter-clockwise)
