@@ -524,6 +524,19 @@ TEST(ContactLaw, OutlineNearestPointOfAChainOnACircle)
                 EXPECT_NEAR(again.q.y, near.q.y, 1e-14);
             }
         }
+    // where the nearest point is a chain particle (the end of two segments),
+    // the search may find it just beyond either segment's end and must still
+    // end on that particle
+    for (double nudge : {-1e-13, 0.0, 1e-13})
+        for (double gap : {0.3, -0.1}) {
+            const Vec2 p = {(radius + gap) * std::cos(step + nudge),
+                            (radius + gap) * std::sin(step + nudge)};
+            SPHGRAN::ChainPoint near;
+            ASSERT_TRUE(SPHGRAN::nearest_on_chain(
+                p, SPHGRAN::OutlineChain(chain.data(), (int)chain.size()), near));
+            EXPECT_NEAR(near.q.x, chain[4].x, 1e-12) << nudge << " " << gap;
+            EXPECT_NEAR(near.q.y, chain[4].y, 1e-12) << nudge << " " << gap;
+        }
     // beyond the chain's end: no point
     const Vec2 beyond = {radius * std::cos(5 * step), radius * std::sin(5 * step)};
     SPHGRAN::ChainPoint none;
