@@ -277,8 +277,9 @@ inline Vec2 catmull_rom_point(const Vec2 c[4], double t, double beta[4])
 // a straight rim is kappa = 0), blended as (1 - t) h_1 + t h_2. Rim particles
 // on a circle give that circle exactly, whatever their spacing and the
 // registration of two disks (a Catmull-Rom cubic's normal turns away from
-// the radius by up to 2e-3 rad on a 24-particle rim: a torque of 2e-3 F_n R
-// on 37-particle disks, which spun a packing's disks); neighbouring segments
+// the radius by up to 1.3e-3 rad on a 24-particle rim, 3.0e-3 on an
+// 18-particle one: torques of 7.5e-4 and 2.0e-3 F_n R between resting 61-
+// and 37-particle disks, which spun a packing's disks); neighbouring segments
 // share the tangent at their common particle (the tangent of the circle
 // through it and its two neighbours). The curve is not linear in the
 // particles, so a node's weights are the Catmull-Rom weights corrected by
