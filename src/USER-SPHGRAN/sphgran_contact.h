@@ -470,7 +470,9 @@ inline double nearest_curve_parameter(const Vec2 &p, const OutlineSegment &segme
 
 // A disk's rim particles in the order of its outline (counter-clockwise),
 // with the outline segments between them built when first asked for (the
-// nearest-point search asks for the same few many times per step)
+// nearest-point search asks for the same few many times per step); at
+// most OUTLINE_MAX_CHAIN particles (fix sphgran/contact stops with an ERROR
+// before it builds a longer chain)
 constexpr int OUTLINE_MAX_CHAIN = 32;
 
 class OutlineChain {
