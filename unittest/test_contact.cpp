@@ -543,8 +543,7 @@ TEST(Wall, RimPointsCentreThePush)
 // (density, sound speed, volume) of the particle owning a rim segment
 // instead of the state along the segment pushes harder on one side of every
 // contact, the same hand each time: the rim points and the outline law did,
-// and such a disk between two walls reached R omega = 0.015 m/s in 400
-// steps (0.2 dp of squeeze), spinning a packing's disks all one way. With
+// and this column reached R omega = 0.008-0.016 m/s in 400 steps. With
 // the state interpolated along the segment the mirror symmetry holds to
 // round-off (< 1e-9 m/s asserted; measured values recorded).
 TEST(Wall, SqueezedColumnDoesNotSpin)

@@ -349,7 +349,8 @@ void FixSPHGranWall::segment_pushes()
     const double d0 = pair->particle_spacing(itype);
     Vec2 curve[4];
     for (int m = 0; m < 4; m++) curve[m] = {x[parents[m]][0], x[parents[m]][1]};
-    const OutlineSegment segment(curve);
+    // the outline law's curve (rim points sit on the Catmull-Rom cubic)
+    const OutlineSegment segment = outline ? OutlineSegment(curve) : OutlineSegment();
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const int axis = k / 2;

@@ -447,9 +447,10 @@ inline CurveSample outline_sample(const OutlineSegment &segment, double t)
 
 // the parameter u of the point of the outline segment (between c[1] and
 // c[2]) nearest to p: Newton on (q(u) - p) . q'(u) = 0 from the nearest
-// point of the segment's circle (circle_parameter), to convergence (so that the
-// result does not depend on where it started); may leave [0, 1] when the
-// nearest point lies on a neighbouring segment
+// point of the segment's circle (circle_parameter) until a step below 1e-7
+// (a fixed number of iterations would make the result depend on where it
+// started); may leave [0, 1] when the nearest point lies on a neighbouring
+// segment
 inline double nearest_curve_parameter(const Vec2 &p, const OutlineSegment &segment)
 {
   double u = segment.circle_parameter(p);
