@@ -68,7 +68,8 @@ public:
     {
         const auto natoms = (int)lmp->atom->natoms;
         std::vector<double> local(natoms, 0.0), all(natoms, 0.0);
-        auto *atom = lmp->atom;
+        auto *atom    = lmp->atom;
+        auto **stress = static_cast<double **>(atom->extract("d2_sphgran_stress"));
         for (int i = 0; i < atom->nlocal; i++) {
             double value = 0.0;
             switch (field) {
@@ -91,13 +92,13 @@ public:
                     value = atom->esph[i];
                     break;
                 case SXX:
-                    value = atom->smd_stress[i][0];
+                    value = stress[i][0];
                     break;
                 case SYY:
-                    value = atom->smd_stress[i][1];
+                    value = stress[i][1];
                     break;
                 case SXY:
-                    value = atom->smd_stress[i][2];
+                    value = stress[i][2];
                     break;
                 case MASS:
                     value = atom->rmass[i];

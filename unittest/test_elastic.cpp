@@ -3,6 +3,7 @@
 
 #include "atom.h"
 #include "compute.h"
+#include "library.h"
 #include "modify.h"
 
 #include <algorithm>
@@ -360,10 +361,11 @@ TEST(StressAtom, TotalStressAndPressureOfEachParticle)
     auto *compute = lmp.lmp->modify->get_compute_by_id("s");
     compute->compute_peratom();
     const auto *atom     = lmp.lmp->atom;
+    auto **stress        = static_cast<double **>(lmp.lmp->atom->extract("d2_sphgran_stress"));
     double largest_shear = 0.0;
     for (int i = 0; i < atom->nlocal; i++) {
         const double p      = eos_pressure(atom->rho[i], atom->esph[i]);
-        const double *s     = atom->smd_stress[i];
+        const double *s     = stress[i];
         const double *sigma = compute->array_atom[i];
         const double scale  = std::fabs(p) + std::fabs(s[0]) + std::fabs(s[1]) + std::fabs(s[2]);
         EXPECT_NEAR(sigma[3], p, 1e-12 * scale);
@@ -373,4 +375,49 @@ TEST(StressAtom, TotalStressAndPressureOfEachParticle)
         largest_shear = std::max(largest_shear, std::fabs(s[2]));
     }
     EXPECT_GT(largest_shear, 1e5); // the shear did stress the disk
+}
+
+// The deviatoric stress and its rate are per-atom arrays of the package's
+// own names with their true shape (3 columns: xx, yy, xy), as the library
+// interface, compute property/atom and the style's own sxx/syy/sxy see them;
+// after a disk is squeezed they hold its (non-zero) stress.
+TEST(AtomStyle, TensorsHaveTheirOwnNamesAndShapes)
+{
+    Lammps lmp;
+    lmp.cmds(disk_scene(37, ""));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "variable vx atom -40*x",
+              "velocity all set v_vx NULL NULL", "run 50",
+              "compute own all property/atom sxx syy sxy",
+              "compute custom all property/atom d2_sphgran_stress[1] d2_sphgran_stress[2] "
+              "d2_sphgran_stress[3]",
+              "run 0"});
+    void *handle     = lmp.lmp;
+    const int nlocal = lmp.lmp->atom->nlocal;
+    for (const char *name : {"d2_sphgran_stress", "d2_sphgran_stress_rate"}) {
+        SCOPED_TRACE(name);
+        EXPECT_EQ(lammps_extract_atom_datatype(handle, name), LAMMPS_DOUBLE_2D);
+        EXPECT_EQ(lammps_extract_atom_size(handle, name, LMP_SIZE_ROWS), nlocal);
+        EXPECT_EQ(lammps_extract_atom_size(handle, name, LMP_SIZE_COLS), 3);
+        EXPECT_NE(lammps_extract_atom(handle, name), nullptr);
+    }
+    // MACHDYN's names are not taken
+    EXPECT_EQ(lammps_extract_atom(handle, "smd_stress"), nullptr);
+
+    auto **stress = static_cast<double **>(lammps_extract_atom(handle, "d2_sphgran_stress"));
+    auto *own     = lmp.lmp->modify->get_compute_by_id("own");
+    auto *custom  = lmp.lmp->modify->get_compute_by_id("custom");
+    own->compute_peratom();
+    custom->compute_peratom();
+    double largest = 0.0;
+    for (int i = 0; i < nlocal; i++)
+        for (int c = 0; c < 3; c++) {
+            EXPECT_EQ(own->array_atom[i][c], stress[i][c]);
+            EXPECT_EQ(custom->array_atom[i][c], stress[i][c]);
+            largest = std::max(largest, std::fabs(stress[i][c]));
+        }
+    // squeezed at 40 /s for 5e-6 s: a deviatoric strain of order 1e-4 against G = 5.6 GPa
+    // (4.3e5 Pa measured)
+    EXPECT_GT(largest, 1e5);
+    ::testing::Test::RecordProperty("largest_deviatoric_stress", as_text(largest));
 }

@@ -21,6 +21,7 @@
 #include "atom.h"
 #include "domain.h"
 #include "error.h"
+#include "memory.h"
 
 #include <cstring>
 
@@ -41,33 +42,43 @@ AtomVecSPHGran::AtomVecSPHGran(LAMMPS *lmp) : AtomVec(lmp)
   atom->rho_flag = 1;
   atom->esph_flag = 1;
   atom->vest_flag = 1;
-  atom->smd_stress_flag = 1;
-  atom->smd_data_9_flag = 1;
+  bonus_flag = 1;    // the two tensors below travel through the bonus hooks
 
   // clang-format off
-  fields_grow = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
-    "smd_data_9"};
-  fields_copy = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
-    "smd_data_9"};
+  fields_grow = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest"};
+  fields_copy = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest"};
   fields_comm = {"rho", "vest"};
   fields_comm_vel = {"rho", "vest"};
   fields_reverse = {"desph"};
   fields_border = {"molecule", "rmass", "rho", "vest"};
   fields_border_vel = {"molecule", "rmass", "rho", "vest"};
-  fields_exchange = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
-    "smd_data_9"};
-  fields_restart = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
-    "smd_data_9"};
-  fields_create = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest", "smd_stress",
-    "smd_data_9"};
+  fields_exchange = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest"};
+  fields_restart = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest"};
+  fields_create = {"molecule", "rmass", "rho", "drho", "esph", "desph", "vest"};
   fields_data_atom = {"id", "type", "molecule", "rmass", "rho", "x"};
   fields_data_vel = {"id", "v"};
   // clang-format on
 
-  atom->add_peratom_change_columns("smd_stress", NTENSOR);
-  atom->add_peratom_change_columns("smd_data_9", NTENSOR);
-
   setup_fields();
+
+  stress_index = tensor_array(STRESS);
+  stress_rate_index = tensor_array(STRESS_RATE);
+}
+
+/* ----------------------------------------------------------------------
+   the custom array NAME of NTENSOR columns, created once (a second
+   atom_style command finds it)
+------------------------------------------------------------------------- */
+
+int AtomVecSPHGran::tensor_array(const char *name)
+{
+  int flag, cols;
+  int index = atom->find_custom(name, flag, cols);
+  if (index >= 0 && (flag != 1 || cols != NTENSOR))
+    error->all(FLERR, "Atom style sphgran: a per-atom property '{}' exists with another shape",
+               name);
+  if (index < 0) index = atom->add_custom(name, 1, NTENSOR, 0);
+  return index;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -91,8 +102,82 @@ void AtomVecSPHGran::grow_pointers()
   desph = atom->desph;
   v = atom->v;
   vest = atom->vest;
-  deviatoric_stress = atom->smd_stress;
-  deviatoric_stress_rate = atom->smd_data_9;
+  for (const int index : {stress_index, stress_rate_index})
+    memory->grow(atom->darray[index], nmax, NTENSOR, "atom:darray");
+  deviatoric_stress = atom->darray[stress_index];
+  deviatoric_stress_rate = atom->darray[stress_rate_index];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double **AtomVecSPHGran::stress_array() const
+{
+  return atom->darray[stress_index];
+}
+
+double **AtomVecSPHGran::stress_rate_array() const
+{
+  return atom->darray[stress_rate_index];
+}
+
+/* ----------------------------------------------------------------------
+   the two tensors of atom I, packed and unpacked
+------------------------------------------------------------------------- */
+
+int AtomVecSPHGran::pack_tensors(int i, double *buf)
+{
+  for (int c = 0; c < NTENSOR; c++) {
+    buf[c] = deviatoric_stress[i][c];
+    buf[NTENSOR + c] = deviatoric_stress_rate[i][c];
+  }
+  return 2 * NTENSOR;
+}
+
+int AtomVecSPHGran::unpack_tensors(int i, const double *buf)
+{
+  for (int c = 0; c < NTENSOR; c++) {
+    deviatoric_stress[i][c] = buf[c];
+    deviatoric_stress_rate[i][c] = buf[NTENSOR + c];
+  }
+  return 2 * NTENSOR;
+}
+
+void AtomVecSPHGran::copy_bonus(int i, int j, int /*delflag*/)
+{
+  for (int c = 0; c < NTENSOR; c++) {
+    deviatoric_stress[j][c] = deviatoric_stress[i][c];
+    deviatoric_stress_rate[j][c] = deviatoric_stress_rate[i][c];
+  }
+}
+
+int AtomVecSPHGran::pack_exchange_bonus(int i, double *buf)
+{
+  return pack_tensors(i, buf);
+}
+
+int AtomVecSPHGran::unpack_exchange_bonus(int ilocal, double *buf)
+{
+  return unpack_tensors(ilocal, buf);
+}
+
+int AtomVecSPHGran::size_restart_bonus()
+{
+  return 2 * NTENSOR * atom->nlocal;
+}
+
+int AtomVecSPHGran::pack_restart_bonus(int i, double *buf)
+{
+  return pack_tensors(i, buf);
+}
+
+int AtomVecSPHGran::unpack_restart_bonus(int ilocal, double *buf)
+{
+  return unpack_tensors(ilocal, buf);
+}
+
+double AtomVecSPHGran::memory_usage_bonus()
+{
+  return 2.0 * NTENSOR * nmax * sizeof(double);
 }
 
 /* ----------------------------------------------------------------------
@@ -113,6 +198,8 @@ void AtomVecSPHGran::create_atom_post(int ilocal)
 {
   rho[ilocal] = 0.0;
   vest[ilocal][0] = vest[ilocal][1] = vest[ilocal][2] = 0.0;
+  for (int c = 0; c < NTENSOR; c++)
+    deviatoric_stress[ilocal][c] = deviatoric_stress_rate[ilocal][c] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -124,6 +211,8 @@ void AtomVecSPHGran::data_atom_post(int ilocal)
   vest[ilocal][1] = v[ilocal][1];
   vest[ilocal][2] = v[ilocal][2];
   desph[ilocal] = drho[ilocal] = 0.0;
+  for (int c = 0; c < NTENSOR; c++)
+    deviatoric_stress[ilocal][c] = deviatoric_stress_rate[ilocal][c] = 0.0;
 }
 
 /* ----------------------------------------------------------------------

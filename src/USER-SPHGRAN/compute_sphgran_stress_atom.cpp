@@ -77,7 +77,7 @@ void ComputeSPHGranStressAtom::compute_peratom()
     memory->create(stress, nmax, NCOLUMNS, "sphgran/stress/atom:stress");
     array_atom = stress;
   }
-  double **s = atom->smd_stress;
+  double **s = static_cast<AtomVecSPHGran *>(atom->avec)->stress_array();    // checked at creation
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     double *out = stress[i];

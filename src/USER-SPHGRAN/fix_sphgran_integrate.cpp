@@ -263,7 +263,9 @@ void FixSPHGranIntegrate::post_run()
 
 void FixSPHGranIntegrate::check_state()
 {
-  double **x = atom->x, **v = atom->v, **stress = atom->smd_stress;
+  double **x = atom->x, **v = atom->v;
+  double **stress =
+      static_cast<AtomVecSPHGran *>(atom->avec)->stress_array();    // checked in init()
   const double *rho = atom->rho, *esph = atom->esph;
   const int *type = atom->type;
   const tagint *tag = atom->tag;

@@ -782,8 +782,9 @@ void PairSPHGranElastic::update_particles()
   double *rho = atom->rho;
   double *esph = atom->esph;
   double *drho = atom->drho;
-  double **stress = atom->smd_stress;
-  double **stress_rate = atom->smd_data_9;
+  const auto *avec = static_cast<AtomVecSPHGran *>(atom->avec);    // checked in init()
+  double **stress = avec->stress_array();
+  double **stress_rate = avec->stress_rate_array();
   double fastest_squared = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
