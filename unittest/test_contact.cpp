@@ -577,6 +577,28 @@ TEST(Wall, SqueezedColumnDoesNotSpin)
 }
 
 // The wall needs the contact fix's rim segments of the same step.
+// One contact model: a wall takes fix sphgran/contact's (its law and its
+// Eq. 43 contact length per particle, area), and the push of a resting disk
+// is proportional to that length (Eq. 43 weighs the traction by it; the
+// overlap at run 0 does not depend on it). A wall given another area than
+// the contact fix's stops with an error.
+TEST(Wall, TakesTheContactFixsModel)
+{
+    for (const std::string law : {"", "rim_points 2 ", "normal outline "}) {
+        const double whole = pressed_on_wall(61, "xhi", 0.15, 0.0, law).push;
+        const double half  = pressed_on_wall(61, "xhi", 0.15, 0.0, law + "area 0.5").push;
+        EXPECT_GT(whole, 0.0) << law;
+        EXPECT_NEAR(half / whole, 0.5, 1e-12) << law;
+    }
+    auto scene = disk_scene(61, "");
+    scene.insert(scene.end(),
+                 {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "fix contact all sphgran/contact area 0.5",
+                  "fix wall all sphgran/wall xhi 0.0031 area 0.7"});
+    expect_error(scene, "run 0",
+                 "area 0.7 differs from fix sphgran/contact contact's 0.5.*give area there only");
+}
+
 TEST(Wall, RimPointsNeedTheContactFixFirst)
 {
     auto scene = disk_scene(61, "");

@@ -308,6 +308,44 @@ TEST(ContactLaw, DetectionDistanceAndPenaltyParameters)
     EXPECT_DOUBLE_EQ(rigid.stiffness, 16e9 / 6.7e-4);
 }
 
+// The contact model both contact fixes share, against hand-computed values:
+// lead on lead (rho 11340, c 1190, E 16 GPa, d 1 mm), and lead on a steel-like
+// surface point (rho 7850, c 4500, E 200 GPa, d 2 mm)
+TEST(ContactLaw, ContactModelWeighsTheTraction)
+{
+    const SurfaceMaterial lead  = {11340.0, 1190.0, 1e-6, 16e9, 1e-3, 1};
+    const SurfaceMaterial steel = {7850.0, 4500.0, 4e-6, 200e9, 2e-3, 2};
+    // lambda_1 = 11340 * 1190 / 2 = 6,747,300 N s/m^3, lambda_2 = 8e9 / 1e-3
+    EXPECT_NEAR(ContactModel::traction(lead, lead, 1e-5, 0.1), 674730.0 + 8e7, 1e-6);
+    // lambda_1 = 13,494,600 * 35,325,000 / 48,819,600; lambda_2 = (16e9 * 200e9 / 216e9) / 1.5e-3
+    EXPECT_NEAR(ContactModel::traction(lead, steel, 1e-5, 0.1),
+                0.1 * 13494600.0 * 35325000.0 / 48819600.0 + 1e-5 * 16e9 * 200e9 / 216e9 / 1.5e-3,
+                1e-6);
+    EXPECT_NEAR(ContactModel::rigid_traction(lead, 1e-5, 0.1), 1349460.0 + 1.6e8, 1e-6);
+    // repulsive only, and nothing without penetration
+    EXPECT_EQ(ContactModel::traction(lead, lead, 1e-5, -1e3), 0.0);
+    EXPECT_EQ(ContactModel::rigid_traction(lead, -1e-5, 1.0), 0.0);
+
+    ContactModel model;
+    model.area_factor = 0.5;
+    // (A_i V_j + A_j V_i) / 2 W = 0.5 (0.5e-3 * 4e-6 + 1e-3 * 1e-6) * 1000
+    EXPECT_NEAR(model.pair_weight(lead, steel, 1000.0), 1.5e-6, 1e-20);
+    // the outline law: share * A_i * node weight * V_i * W(d) * traction
+    EXPECT_NEAR(model.outline_node_push(2e8, lead, 0.25, 1000.0, 0.5),
+                0.5 * 0.5e-3 * 0.25 * 1e-6 * 1000.0 * 2e8, 1e-15);
+    // the colour law: share * A_i * V_i * W(d) * traction / slope
+    const ColourReference ref = {0.24, 2000.0, 1e-3};
+    EXPECT_NEAR(model.colour_coefficient(2e8, lead, 1000.0, 0.5, ref),
+                0.5 * 0.5e-3 * 1e-6 * 1000.0 * 2e8 / 2000.0, 1e-18);
+    EXPECT_FALSE(model.on_segments());
+    model.rim_points = 2;
+    EXPECT_TRUE(model.on_segments());
+    model.law = ContactModel::CENTRAL;
+    EXPECT_FALSE(model.on_segments());
+    model.law = ContactModel::OUTLINE;
+    EXPECT_TRUE(model.on_segments());
+}
+
 TEST(ContactLaw, AverageNormalOnFlatCurvedAndCornerContacts)
 {
     const double cos_c = std::cos(70.0 * M_PI / 180.0);

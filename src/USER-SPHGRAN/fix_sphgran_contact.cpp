@@ -63,10 +63,10 @@ void sort_by_disk(std::vector<int> &pairs, int first, const tagint *molecule)
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * MathConst::DEG2RAD)),
-    interior(1), law(COLOUR), area_factor(1.0), every(1), boundary(nullptr), pair(nullptr),
+    interior(1), model(new ContactModel), every(1), boundary(nullptr), pair(nullptr),
     list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr),
-    comm_mode(0), contacts_step(-1), foreign_pairs_stale(1), rim_points(0), rim_reach(0.0),
-    largest_spacing(0.0), energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
+    comm_mode(0), contacts_step(-1), foreign_pairs_stale(1), rim_reach(0.0), largest_spacing(0.0),
+    energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -94,13 +94,13 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     }
     if (strcmp(arg[iarg], "normal") == 0) {
       if (strcmp(arg[iarg + 1], "colour") == 0)
-        law = COLOUR;
+        model->law = ContactModel::COLOUR;
       else if (strcmp(arg[iarg + 1], "average") == 0)
-        law = AVERAGE;
+        model->law = ContactModel::AVERAGE;
       else if (strcmp(arg[iarg + 1], "central") == 0)
-        law = CENTRAL;
+        model->law = ContactModel::CENTRAL;
       else if (strcmp(arg[iarg + 1], "outline") == 0)
-        law = OUTLINE;
+        model->law = ContactModel::OUTLINE;
       else
         error->all(FLERR,
                    "Fix sphgran/contact: normal must be 'colour' (the gradient of the other "
@@ -112,8 +112,8 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       continue;
     }
     if (strcmp(arg[iarg], "rim_points") == 0) {
-      rim_points = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (rim_points < 0 || rim_points > 15)
+      model->rim_points = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (model->rim_points < 0 || model->rim_points > 15)
         error->all(FLERR,
                    "Fix sphgran/contact: rim_points must be 0-15 (points between "
                    "neighbouring rim particles; 2 is the measured choice)");
@@ -134,7 +134,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       if (value <= 0.0)
         error->all(FLERR,
                    "Fix sphgran/contact: area (contact length per particle, in d0) must be > 0");
-      area_factor = value;
+      model->area_factor = value;
     } else if (strcmp(arg[iarg], "every") == 0) {
       every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (every < 1) error->all(FLERR, "Fix sphgran/contact: every must be >= 1 step");
@@ -146,10 +146,11 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     }
     iarg += 2;
   }
-  if (rim_points > 0 && law != COLOUR)
+  if (model->rim_points > 0 && model->law != ContactModel::COLOUR)
     error->all(FLERR,
                "Fix sphgran/contact: rim_points refines the colour law only; use it "
                "with normal colour");
+  on_segments = model->on_segments();
 
   FixSPHGranContact::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -162,6 +163,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
 FixSPHGranContact::~FixSPHGranContact()
 {
   atom->delete_callback(id, Atom::GROW);
+  delete model;
   memory->destroy(boundary);
   memory->destroy(slots);
   memory->destroy(candidate);
@@ -186,7 +188,7 @@ void FixSPHGranContact::init()
     error->all(FLERR,
                "Fix sphgran/contact requires pair_style sphgran/elastic: it takes the "
                "colour function, densities and sound speeds from it");
-  if (law != OUTLINE) pair->request_colour();
+  if (model->law != ContactModel::OUTLINE) pair->request_colour();
 
   const int ntp1 = atom->ntypes + 1;
   detection_sq.assign(ntp1 * ntp1, 0.0);
@@ -194,7 +196,7 @@ void FixSPHGranContact::init()
   for (int a = 1; a < ntp1; a++)
     for (int b = 1; b < ntp1; b++) {
       // the colour law sees each body's colour with that body's own kernel
-      const double d = law == COLOUR
+      const double d = model->law == ContactModel::COLOUR
           ? std::max(pair->kernel(a, a).support(), pair->kernel(b, b).support())
           : contact_distance(pair->particle_spacing(a), pair->particle_spacing(b));
       detection_sq[a * ntp1 + b] = d * d;
@@ -206,9 +208,11 @@ void FixSPHGranContact::init()
   rim_reach = 1.5 * largest_spacing;
   // the rim points' carriers are up to one rim spacing beyond the particles';
   // the outline law's chains two rim spacings beyond the nearest rim particle
-  if (law == OUTLINE) cut = largest_spacing + 4.0 * rim_reach + 2.0 * neighbor->skin;
-  if (law == COLOUR && rim_points > 0) cut += rim_reach;
-  if (law == OUTLINE || (law == COLOUR && rim_points > 0))
+  if (model->law == ContactModel::OUTLINE)
+    cut = largest_spacing + 4.0 * rim_reach + 2.0 * neighbor->skin;
+  if (model->law == ContactModel::COLOUR && model->rim_points > 0) cut += rim_reach;
+  if (model->law == ContactModel::OUTLINE ||
+      (model->law == ContactModel::COLOUR && model->rim_points > 0))
     comm->cutghostuser = std::max(comm->cutghostuser, cut + neighbor->skin);
   // forces go to owned atoms only (post_force comes after the reverse
   // communication of forces), so every rank sees each pair it owns a side
@@ -217,10 +221,12 @@ void FixSPHGranContact::init()
   // perpetual one would become the parent that LAMMPS trims the pair
   // style's half list from (with a zero cutoff in this version: an empty
   // list); an occasional list, built at each reneighbouring, is never one
-  const bool own_build = rim_points > 0 || law == OUTLINE;
+  const bool own_build = model->rim_points > 0 || model->law == ContactModel::OUTLINE;
   auto req = neighbor->add_request(
       this,
-      (law == COLOUR || law == OUTLINE ? NeighConst::REQ_FULL : NeighConst::REQ_NEWTON_OFF) |
+      (model->law == ContactModel::COLOUR || model->law == ContactModel::OUTLINE
+           ? NeighConst::REQ_FULL
+           : NeighConst::REQ_NEWTON_OFF) |
           (own_build ? NeighConst::REQ_OCCASIONAL : 0));
   req->set_cutoff(own_build ? cut + neighbor->skin : cut);
   detect_now = 1;
@@ -238,6 +244,13 @@ void FixSPHGranContact::setup(int vflag)
 {
   detect_now = 1;
   post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+ColourReference FixSPHGranContact::reference_of(tagint disk) const
+{
+  return {reference_colour[disk], reference_slope[disk], reference_diameter[disk]};
 }
 
 /* ----------------------------------------------------------------------
@@ -274,14 +287,14 @@ void FixSPHGranContact::update_normals()
 void FixSPHGranContact::post_force(int vflag)
 {
   v_init(vflag);
-  if (law == OUTLINE) {
+  if (model->law == ContactModel::OUTLINE) {
     post_force_outline();
     return;
   }
   if (detect_now || update->ntimestep % every == 0) detect_boundary();
   detect_now = 0;
   update_normals();
-  if (law == COLOUR)
+  if (model->law == ContactModel::COLOUR)
     post_force_colour();
   else
     post_force_normal();
@@ -317,7 +330,6 @@ void FixSPHGranContact::post_force_normal()
     const bool i_boundary = boundary[i][FLAG] != 0.0;
     if (!i_boundary && !interior) continue;
     const int itype = type[i];
-    const Material &mat_i = pair->material(itype);
     const double d_i = pair->particle_spacing(itype);
     const Vec2 n_i = {boundary[i][NORMAL_X], boundary[i][NORMAL_Y]};
     const int *jlist = firstneigh[i];
@@ -335,7 +347,7 @@ void FixSPHGranContact::post_force_normal()
 
       Vec2 n_av;
       const Vec2 n_j = {boundary[j][NORMAL_X], boundary[j][NORMAL_Y]};
-      if (law == CENTRAL
+      if (model->law == ContactModel::CENTRAL
               ? !central_normal(r_ij, n_av)
               : !contact_normal(i_boundary, j_boundary, n_i, n_j, r_ij, cos_critical, n_av))
         continue;
@@ -343,18 +355,16 @@ void FixSPHGranContact::post_force_normal()
       if (depth <= 0.0) continue;
       const double rate =
           penetration_rate({vest[i][0], vest[i][1]}, {vest[j][0], vest[j][1]}, n_av);
-      const Material &mat_j = pair->material(jtype);
-      const PenaltyParameters penalty =
-          penalty_parameters(pair->density(i), pair->sound_speed(i), mat_i.E, pair->density(j),
-                             pair->sound_speed(j), mat_j.E, 0.5 * (d_i + d_j));
-      const double traction = contact_traction(depth, rate, penalty);
+      const SurfaceMaterial material_i = pair->surface_material(i),
+                            material_j = pair->surface_material(j);
+      const double traction = ContactModel::traction(material_i, material_j, depth, rate);
       if (traction <= 0.0) continue;
 
       // Eq. 43 weighs the traction by A_i W_ij V_j; the mean of the i and j
       // weights gives one pair force along n_av, applied to both (linear
       // momentum exact)
-      const double w = pair->kernel(itype, jtype).value(std::sqrt(rsq));
-      const double weight = 0.5 * area_factor * (d_i * pair->volume(j) + d_j * pair->volume(i)) * w;
+      const double weight = model->pair_weight(material_i, material_j,
+                                               pair->kernel(itype, jtype).value(std::sqrt(rsq)));
       const double fx = traction * weight * n_av.x, fy = traction * weight * n_av.y;
       f[i][0] -= fx;
       f[i][1] -= fy;
@@ -405,12 +415,12 @@ void FixSPHGranContact::build_foreign_pairs()
   const int ntp1 = atom->ntypes + 1;
   const double skin = neighbor->skin;
   // a rim point between i and its neighbour is up to half a rim spacing from i
-  const double point_reach = rim_points > 0 ? 0.5 * rim_reach : 0.0;
-  if (rim_points > 0) detect_rim();
+  const double point_reach = model->rim_points > 0 ? 0.5 * rim_reach : 0.0;
+  if (model->rim_points > 0) detect_rim();
   for (int ii = 0; ii < inum; ii++) {
     const int i = list->ilist[ii];
     const double half_i = 0.5 * pair->particle_spacing(type[i]) + skin +
-        (rim_points > 0 && rim_normal[i][0] != 0.0 ? point_reach : 0.0);
+        (model->rim_points > 0 && rim_normal[i][0] != 0.0 ? point_reach : 0.0);
     const int *jlist = list->firstneigh[i];
     candidate[i] = 0.0;
     for (int jj = 0; jj < list->numneigh[i] && candidate[i] == 0.0; jj++) {
@@ -437,12 +447,12 @@ void FixSPHGranContact::build_foreign_pairs()
       // the list reaches farther with rim points; the particles' pairs do not
       const double reach = std::sqrt(detection_sq[type[i] * ntp1 + type[j]]) + skin;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1];
-      if (rim_points == 0 || dx * dx + dy * dy < reach * reach) foreign_j.push_back(j);
+      if (model->rim_points == 0 || dx * dx + dy * dy < reach * reach) foreign_j.push_back(j);
     }
     sort_by_disk(foreign_j, first, molecule);
   }
   foreign_first[inum] = (int) foreign_j.size();
-  if (rim_points > 0) build_rim_segments();
+  if (model->rim_points > 0) build_rim_segments();
 }
 
 /* ----------------------------------------------------------------------
@@ -545,11 +555,11 @@ void FixSPHGranContact::build_rim_segments()
     if (prev < 0 || b < 0 || next < 0) continue;
     const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
     if (dx * dx + dy * dy >= reach_sq) continue;
-    energy_share[a] = law == OUTLINE ? 0.0 : 1.0 / (rim_points + 1);
+    energy_share[a] = model->law == ContactModel::OUTLINE ? 0.0 : 1.0 / (model->rim_points + 1);
     // every complete segment (the walls use them all); foreign particles only
     // where a or b may touch another disk
     segment_atoms.insert(segment_atoms.end(), {prev, a, b, next});
-    if (law == OUTLINE) {
+    if (model->law == ContactModel::OUTLINE) {
       outline_chains(a, b);
       segment_first.push_back((int) segment_j.size());
       continue;
@@ -747,21 +757,6 @@ void FixSPHGranContact::foreign_colours(const Point &point, const int *carriers,
 }
 
 /* ----------------------------------------------------------------------
-   Eq. 36 and 43 for particle (or rim point of particle) i at a penetration
-   of another disk whose nearest particle is j
-------------------------------------------------------------------------- */
-
-double FixSPHGranContact::colour_traction(const SurfaceMaterial &i, const SurfaceMaterial &j,
-                                          double depth, double rate) const
-{
-  const PenaltyParameters penalty =
-      penalty_parameters(i.density, i.sound_speed, pair->material(i.type).E, j.density,
-                         j.sound_speed, pair->material(j.type).E,
-                         0.5 * (pair->particle_spacing(i.type) + pair->particle_spacing(j.type)));
-  return contact_traction(depth, rate, penalty);
-}
-
-/* ----------------------------------------------------------------------
    the rim points' forces (sphgran_contact.h, catmull_rom_weights): each
    point's penetration of each foreign disk, as a particle's in pass 1, with
    1 / (N + 1) of the energy; the central force between the point and each
@@ -775,7 +770,7 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) rim_force[i][0] = rim_force[i][1] = 0.0;
   rim_contacts.clear();
-  const double share = 1.0 / (rim_points + 1);
+  const double share = 1.0 / (model->rim_points + 1);
   const int nsegments = (int) segment_first.size() - 1;
   for (int s = 0; s < nsegments; s++) {
     const int *parents = &segment_atoms[4 * s];
@@ -790,8 +785,8 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
     const double d_a = pair->particle_spacing(pa.type);
     const double touching_weight = pair->kernel(pa.type, pa.type).value(d_a);
     const int *carriers = &segment_j[segment_first[s]];
-    for (int k = 1; k <= rim_points; k++) {
-      const double t = (double) k / (rim_points + 1);
+    for (int k = 1; k <= model->rim_points; k++) {
+      const double t = (double) k / (model->rim_points + 1);
       const auto material = pair->surface_material(a, parents[2], t);
       double beta[4];
       catmull_rom_weights(t, beta);
@@ -810,12 +805,11 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
             const double depth = colour_penetration(colour, ref, d_a);
             if (depth <= 0.0) return;
             deepest = std::max(deepest, depth / d_a);
-            const double traction =
-                colour_traction(material, pair->surface_material(nearest), depth, rate / ref.slope);
+            const double traction = ContactModel::traction(
+                material, pair->surface_material(nearest), depth, rate / ref.slope);
             if (traction <= 0.0) return;
-            const double c = share *
-                colour_force_coefficient(traction, area_factor * d_a, material.volume,
-                                         touching_weight, 0.5, ref);
+            const double c =
+                share * model->colour_coefficient(traction, material, touching_weight, 0.5, ref);
             for (int p = begin; p < end; p++) {
               if (stage_w[p] <= 0.0) continue;
               const int j = carriers[p];
@@ -901,11 +895,11 @@ void FixSPHGranContact::outline_chains(int a, int b)
       std::sort(chain.begin(), chain.end(), [](const ChainCandidate &p, const ChainCandidate &q) {
         return p.along < q.along;
       });
-      if ((int) chain.size() > MAX_CHAIN)
+      if ((int) chain.size() > OUTLINE_MAX_CHAIN)
         error->one(FLERR,
                    "Fix sphgran/contact: a rim segment of disk {} meets {} rim particles of disk "
                    "{} (at most {}): the outline law needs disks of similar particle spacings",
-                   molecule[a], chain.size(), near[run].disk, (int) MAX_CHAIN);
+                   molecule[a], chain.size(), near[run].disk, (int) OUTLINE_MAX_CHAIN);
       for (const ChainCandidate &link : chain) segment_j.push_back(link.j);
     }
     run = end;
@@ -987,11 +981,11 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       int end = run;
       while (end < segment_first[s + 1] && pair->particle(segment_j[end]).molecule == disk) end++;
       const int *chain = &segment_j[run];
-      const int length = end - run;    // at most MAX_CHAIN (outline_chains)
+      const int length = end - run;    // at most OUTLINE_MAX_CHAIN (outline_chains)
       run = end;
       if (length < 4) continue;
       const double touching = 0.5 * (d_a + pair->particle_spacing(pair->particle(chain[0]).type));
-      Vec2 chain_x[MAX_CHAIN];
+      Vec2 chain_x[OUTLINE_MAX_CHAIN];
       for (int k = 0; k < length; k++)
         chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
       const OutlineChain outline_b(chain_x, length);
@@ -1046,13 +1040,12 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         }
         const double rate = -((v_p.x - v_q.x) * outward.x + (v_p.y - v_q.y) * outward.y);
         const auto material = pair->surface_material(a, parents[2], t[n]);
-        const double traction = colour_traction(
+        const double traction = ContactModel::traction(
             material, pair->surface_material(other[1], other[2], node.near.u), overlap, rate);
         deepest = std::max(deepest, overlap / d_a);
         if (traction <= 0.0) continue;
-        const double push =
-            outline_push(traction, area_factor * d_a, segment_a.line_weight(w[n], node.a.tangent),
-                         material.volume, touching_kernel, 0.5);
+        const double push = model->outline_node_push(
+            traction, material, segment_a.line_weight(w[n], node.a.tangent), touching_kernel, 0.5);
         const double fx = push * outward.x, fy = push * outward.y;    // on x_t
         for (int m = 0; m < 4; m++) {
           rim_force[parents[m]][0] += node.a.beta[m] * fx;
@@ -1104,7 +1097,7 @@ void FixSPHGranContact::post_force_colour()
 {
   // collective (it communicates): every rank builds at the same steps
   if (neighbor->ago == 0 || foreign_pairs_stale) {
-    if (rim_points > 0) neighbor->build_one(list);
+    if (model->rim_points > 0) neighbor->build_one(list);
     build_foreign_pairs();
   }
   foreign_pairs_stale = 0;
@@ -1141,8 +1134,9 @@ void FixSPHGranContact::post_force_colour()
           const double depth = colour_penetration(colour, ref, d_i);
           slots[i][DEEPEST] = std::max(slots[i][DEEPEST], depth / d_i);
           if (depth <= 0.0) return;
-          const double traction = colour_traction(
-              pair->surface_material(i), pair->surface_material(nearest), depth, rate / ref.slope);
+          const SurfaceMaterial material_i = pair->surface_material(i);
+          const double traction = ContactModel::traction(
+              material_i, pair->surface_material(nearest), depth, rate / ref.slope);
           deepest = std::max(deepest, depth / d_i);
           if (first_run && depth / d_i > deepest_start) {
             deepest_start = depth / d_i;
@@ -1157,8 +1151,8 @@ void FixSPHGranContact::post_force_colour()
                        tag[i], NSLOT);
           slots[i][2 * nactive] = (double) disk;
           slots[i][2 * nactive++ + 1] = share *
-              colour_force_coefficient(traction, area_factor * d_i, pi.volume,
-                                       pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
+              model->colour_coefficient(traction, material_i,
+                                        pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
         });
   }
   if (first_run) warn_overlapping_disks(deepest_start, deepest_pair);
@@ -1190,7 +1184,7 @@ void FixSPHGranContact::post_force_colour()
       }
     }
   }
-  if (rim_points > 0) rim_point_forces(ncontacts, couple, deepest);
+  if (model->rim_points > 0) rim_point_forces(ncontacts, couple, deepest);
   contacts_step = -1;    // recorded on demand (particle_contacts)
   stats[0] = ncontacts;
   stats[1] = nboundary;
@@ -1227,7 +1221,7 @@ void FixSPHGranContact::warn_overlapping_disks(double deepest_start, const tagin
 
 const std::vector<FixSPHGranContact::ParticleContact> &FixSPHGranContact::particle_contacts()
 {
-  if (law == COLOUR && contacts_step != update->ntimestep) {
+  if (model->law == ContactModel::COLOUR && contacts_step != update->ntimestep) {
     record_colour_contacts();
     contacts.insert(contacts.end(), rim_contacts.begin(), rim_contacts.end());
   }

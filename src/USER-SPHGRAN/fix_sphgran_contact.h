@@ -26,10 +26,13 @@ FixStyle(sphgran/contact,FixSPHGranContact);
 #define LMP_FIX_SPHGRAN_CONTACT_H
 
 #include "fix.h"
-#include "sphgran_contact.h"
-#include "sphgran_material.h"
 
 #include <vector>
+
+namespace SPHGRAN {
+struct ColourReference;
+struct ContactModel;
+}    // namespace SPHGRAN
 
 namespace LAMMPS_NS {
 
@@ -82,24 +85,18 @@ class FixSPHGranContact : public Fix {
   // segments of the last build (4 atoms each: prev, a, b, next; a owned,
   // the others local or ghost) and each owned atom's share of a particle's
   // energy (1, or 1 / (N + 1) on a rim with points)
-  int points_per_segment() const { return rim_points; }
+  const SPHGRAN::ContactModel &contact_model() const { return *model; }
   const std::vector<int> &rim_segments() const { return segment_atoms; }
-  double energy_share_of(int i) const
-  {
-    return rim_points > 0 || law == OUTLINE ? energy_share[i] : 1.0;
-  }
-  // the outline law (normal outline): the segments carry the whole contact
-  bool outline_law() const { return law == OUTLINE; }
+  double energy_share_of(int i) const { return on_segments ? energy_share[i] : 1.0; }
 
  private:
-  double threshold;       // colour below this marks a boundary particle
-  double cos_critical;    // cos of the critical angle of Eq. 41
-  int interior;           // boundary particles also meet the other disk's interior ones
-  enum Law { AVERAGE, CENTRAL, COLOUR, OUTLINE };
-  int law;               // the pair normal: Eq. 41, x_j - x_i, the colour law or the outline law
-  double area_factor;    // contact length A_i per boundary particle, in d0
-  int every;             // steps between boundary re-detections
-  double **boundary;     // per atom: flag (0/1), outward normal x, y
+  double threshold;                // colour below this marks a boundary particle
+  double cos_critical;             // cos of the critical angle of Eq. 41
+  int interior;                    // boundary particles also meet the other disk's interior ones
+  SPHGRAN::ContactModel *model;    // the law, its rim points, Eq. 43's contact length
+  bool on_segments;                // the model's rim segments carry the contact
+  int every;                       // steps between boundary re-detections
+  double **boundary;               // per atom: flag (0/1), outward normal x, y
   class PairSPHGranElastic *pair;
   class NeighList *list;
   std::vector<double> detection_sq;    // Eq. 40 distance squared, per type pair
@@ -121,13 +118,8 @@ class FixSPHGranContact : public Fix {
   static constexpr int SLOT_COLUMNS = 2 * NSLOT + 1;
   // rim segments are skipped where both ends are this far out (in d)
   static constexpr double RIM_SKIP = 0.15;
-  // rim particles of one disk near one segment (outline law)
-  static constexpr int MAX_CHAIN = SPHGRAN::OUTLINE_MAX_CHAIN;
   std::vector<double> reference_colour, reference_slope, reference_diameter;
-  SPHGRAN::ColourReference reference_of(tagint disk) const
-  {
-    return {reference_colour[disk], reference_slope[disk], reference_diameter[disk]};
-  }
+  SPHGRAN::ColourReference reference_of(tagint disk) const;
   double **slots;
   double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;
@@ -139,7 +131,6 @@ class FixSPHGranContact : public Fix {
   // rim points (sphgran_contact.h, catmull_rom_weights): N per pair of
   // neighbouring rim particles; per segment its four particles (prev, a, b,
   // next, local or ghost) and the foreign particles near it, sorted by disk
-  int rim_points;
   double rim_reach;          // the farthest a rim neighbour may be; the list's extension
   double largest_spacing;    // of all particle types
   double
@@ -154,8 +145,6 @@ class FixSPHGranContact : public Fix {
   };
   template <class Visit>
   void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
-  double colour_traction(const SPHGRAN::SurfaceMaterial &i, const SPHGRAN::SurfaceMaterial &j,
-                         double depth, double rate) const;
   void detect_rim();
   void build_rim_segments();
   void rim_point_forces(double &ncontacts, double &couple, double &deepest);

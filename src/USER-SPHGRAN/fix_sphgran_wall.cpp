@@ -59,8 +59,8 @@ double inward_sign(int face)
 ------------------------------------------------------------------------- */
 
 FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), have_previous(0), area_factor(1.0), mirror(0), force_flag(0),
-    pair(nullptr), contact(nullptr)
+    Fix(lmp, narg, arg), have_previous(0), model(new ContactModel), area_given(false), mirror(0),
+    force_flag(0), pair(nullptr), contact(nullptr)
 {
   comm_reverse = 2;
   vector_flag = 1;
@@ -91,8 +91,9 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
       else
         constant_position[face] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "area") == 0) {
-      area_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (area_factor <= 0.0)
+      model->area_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      area_given = true;
+      if (model->area_factor <= 0.0)
         error->all(FLERR,
                    "Fix sphgran/wall: area (contact length per particle, in d0) must be > 0");
     } else if (strcmp(arg[iarg], "law") == 0) {
@@ -116,6 +117,13 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "Fix sphgran/wall: an x wall needs a non-periodic x boundary");
   if ((active[2] || active[3]) && domain->yperiodic)
     error->all(FLERR, "Fix sphgran/wall: a y wall needs a non-periodic y boundary");
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGranWall::~FixSPHGranWall()
+{
+  delete model;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -156,8 +164,20 @@ void FixSPHGranWall::init()
       contact_index = n;
     }
   }
-  if (contact && (contact->points_per_segment() > 0 || contact->outline_law()) && !mirror &&
-      contact_index > wall_index)
+  // one contact model: fix sphgran/contact's, where there is one
+  const double own_area = model->area_factor;
+  if (contact) {
+    *model = contact->contact_model();
+    if (area_given && own_area != model->area_factor)
+      error->all(FLERR,
+                 "Fix sphgran/wall {}: area {} differs from fix sphgran/contact {}'s {}; the "
+                 "contact model is set once, on fix sphgran/contact: give area there only",
+                 id, own_area, contact->id, model->area_factor);
+  } else {
+    *model = ContactModel();
+    model->area_factor = own_area;
+  }
+  if (contact && model->on_segments() && !mirror && contact_index > wall_index)
     error->all(FLERR,
                "Fix sphgran/wall {} uses the rim segments of fix sphgran/contact {}: define "
                "the contact fix before the wall fix",
@@ -245,12 +265,11 @@ void FixSPHGranWall::post_force(int /*vflag*/)
   force_flag = 0;
   for (int k = 0; k < NFACES; k++) wall_force[k] = wall_moment[k] = 0.0;
   pushes.clear();
-  const bool points = !mirror && contact && contact->points_per_segment() > 0;
-  const bool outline = !mirror && contact && contact->outline_law();
+  const bool segments = !mirror && contact && model->on_segments();
 
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double share = points || outline ? contact->energy_share_of(i) : 1.0;
+    const double share = segments ? contact->energy_share_of(i) : 1.0;
     if (share == 0.0) continue;
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
@@ -266,7 +285,7 @@ void FixSPHGranWall::post_force(int /*vflag*/)
       pushes.push_back({i, k, push * n_w.x, push * n_w.y});
     }
   }
-  if (points || outline) segment_pushes();
+  if (segments) segment_pushes();
 }
 
 /* ----------------------------------------------------------------------
@@ -290,8 +309,6 @@ double FixSPHGranWall::wall_push(const SurfaceMaterial &material, int face, doub
   // falls with distance, so no penetration beyond)
   if (distance >= 0.5 * d0) return 0.0;
   const CubicSpline2D &kernel = pair->kernel(itype, itype);
-  const PenaltyParameters penalty =
-      rigid_penalty_parameters(material.density, material.sound_speed, pair->material(itype).E, d0);
   const Vec2 n_w = inward[face];
   const double approach = speed[face] * inward_sign(face) - dot(velocity, n_w);
   if (mirror) {
@@ -299,19 +316,18 @@ double FixSPHGranWall::wall_push(const SurfaceMaterial &material, int face, doub
     const Vec2 n_av = {-n_w.x, -n_w.y};
     const Vec2 v_mirror = {velocity.x + 2.0 * approach * n_w.x,
                            velocity.y + 2.0 * approach * n_w.y};
-    const double traction = contact_traction(penetration(d0, d0, r_mirror, n_av),
-                                             penetration_rate(velocity, v_mirror, n_av), penalty);
-    return traction * area_factor * d0 * material.volume * kernel.value(2.0 * distance);
+    const double traction = ContactModel::rigid_traction(
+        material, penetration(d0, d0, r_mirror, n_av), penetration_rate(velocity, v_mirror, n_av));
+    return traction * model->pair_weight(material, material, kernel.value(2.0 * distance));
   }
   const HalfPlaneColour2D &half_plane = HalfPlaneColour2D::instance();
   const ColourReference ref = {half_plane.colour(0.5 * d0 * kernel.inv_h),
                                half_plane.line_density(0.5 * d0 * kernel.inv_h) * kernel.inv_h, d0};
   const double slope = half_plane.line_density(distance * kernel.inv_h) * kernel.inv_h;
   const double depth = colour_penetration(half_plane.colour(distance * kernel.inv_h), ref, d0);
-  const double traction = contact_traction(depth, approach * slope / ref.slope, penalty);
-  return colour_force_coefficient(traction, area_factor * d0, material.volume, kernel.value(d0),
-                                  1.0, ref) *
-      slope;
+  const double traction =
+      ContactModel::rigid_traction(material, depth, approach * slope / ref.slope);
+  return model->colour_coefficient(traction, material, kernel.value(d0), 1.0, ref) * slope;
 }
 
 /* ----------------------------------------------------------------------
@@ -336,8 +352,8 @@ void FixSPHGranWall::segment_pushes()
   double **x = atom->x, **vest = atom->vest;
   const int *mask = atom->mask, *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const bool outline = contact->outline_law();
-  const int npoints = contact->points_per_segment();
+  const bool outline = model->law == ContactModel::OUTLINE;
+  const int npoints = model->rim_points;
   const std::vector<int> &segments = contact->rim_segments();
   if ((int) rim_force.size() < 2 * nall) rim_force.resize(2 * nall);
   std::fill(rim_force.begin(), rim_force.begin() + 2 * nall, 0.0);
@@ -392,12 +408,10 @@ void FixSPHGranWall::segment_pushes()
         double push;
         if (outline) {
           const double approach = speed[k] * sign - dot(velocity, n_w);
-          const PenaltyParameters penalty = rigid_penalty_parameters(
-              material.density, material.sound_speed, pair->material(itype).E, d0);
           const double traction =
-              contact_traction(0.5 * d0 - height(sample.point), approach, penalty);
-          push = outline_push(traction, area_factor * d0, segment.line_weight(w[n], sample.tangent),
-                              material.volume, touching_kernel, 1.0);
+              ContactModel::rigid_traction(material, 0.5 * d0 - height(sample.point), approach);
+          push = model->outline_node_push(
+              traction, material, segment.line_weight(w[n], sample.tangent), touching_kernel, 1.0);
         } else {
           push = w[n] * wall_push(material, k, height(sample.point), velocity);
         }

@@ -27,12 +27,15 @@ FixStyle(sphgran/wall,FixSPHGranWall);
 
 #include "fix.h"
 
-#include "sphgran_contact.h"
-#include "sphgran_material.h"
-
 #include <string>
 #include <utility>
 #include <vector>
+
+namespace SPHGRAN {
+struct ContactModel;
+struct SurfaceMaterial;
+struct Vec2;
+}    // namespace SPHGRAN
 
 namespace LAMMPS_NS {
 
@@ -43,6 +46,7 @@ namespace LAMMPS_NS {
 class FixSPHGranWall : public Fix {
  public:
   FixSPHGranWall(class LAMMPS *, int, char **);
+  ~FixSPHGranWall() override;
 
   int setmask() override;
   void init() override;
@@ -74,7 +78,10 @@ class FixSPHGranWall : public Fix {
   int variable_index[NFACES];
   double position[NFACES], previous[NFACES], speed[NFACES];
   int have_previous;
-  double area_factor;
+  // fix sphgran/contact's model (init), or without that fix the colour law
+  // with this wall's area
+  SPHGRAN::ContactModel *model;
+  bool area_given;
   int mirror;    // law mirror instead of the colour law
   double wall_force[NFACES], wall_force_all[NFACES];
   double wall_moment[NFACES];    // sum of push times the coordinate along the wall

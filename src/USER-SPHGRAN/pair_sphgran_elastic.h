@@ -90,13 +90,18 @@ class PairSPHGranElastic : public Pair {
   // harder on one side of every contact and spin the disks one way)
   SPHGRAN::SurfaceMaterial surface_material(int i) const
   {
-    return {density(i), sound_speed(i), volume(i), particles[i].type};
+    const int type = particles[i].type;
+    return {density(i), sound_speed(i), volume(i), materials[type].E, particle_spacing(type), type};
   }
   SPHGRAN::SurfaceMaterial surface_material(int a, int b, double t) const
   {
+    const int type = particles[a].type;
     return {(1.0 - t) * density(a) + t * density(b),
-            (1.0 - t) * sound_speed(a) + t * sound_speed(b), (1.0 - t) * volume(a) + t * volume(b),
-            particles[a].type};
+            (1.0 - t) * sound_speed(a) + t * sound_speed(b),
+            (1.0 - t) * volume(a) + t * volume(b),
+            materials[type].E,
+            particle_spacing(type),
+            type};
   }
   const SPHGRAN::CubicSpline2D &kernel(int itype, int jtype) const
   {

@@ -23,6 +23,8 @@
 #ifndef LMP_SPHGRAN_CONTACT_H
 #define LMP_SPHGRAN_CONTACT_H
 
+#include "sphgran_material.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -222,6 +224,62 @@ inline double outline_push(double traction, double contact_length, double node_w
 {
   return share * contact_length * node_weight * volume * touching_kernel * traction;
 }
+
+// The contact model that fix sphgran/contact and fix sphgran/wall share
+// (as GRANULAR's GranularModel serves pair granular and fix wall/gran): the
+// law, the colour law's rim points and Eq. 43's contact length per particle
+// A_i = area_factor d_i. fix sphgran/contact configures it; a wall takes
+// its model (a wall without that fix keeps the colour law with its own
+// area). Every contact force of both fixes is the Eq. 36/43 traction
+// (traction, rigid_traction) times one of the weights below.
+struct ContactModel {
+  enum Law { AVERAGE, CENTRAL, COLOUR, OUTLINE };
+  Law law = COLOUR;
+  int rim_points = 0;          // colour law: points between neighbouring rim particles
+  double area_factor = 1.0;    // A_i / d_i
+
+  // the rim segments carry the contact (rim points or the outline law)
+  bool on_segments() const { return law == OUTLINE || (law == COLOUR && rim_points > 0); }
+
+  // Eq. 36/43 between surface points of two disks (the series impedance and
+  // modulus, over the mean particle spacing), and against a rigid body
+  static double traction(const SurfaceMaterial &i, const SurfaceMaterial &j, double depth,
+                         double rate)
+  {
+    return contact_traction(depth, rate,
+                            penalty_parameters(i.density, i.sound_speed, i.modulus, j.density,
+                                               j.sound_speed, j.modulus,
+                                               0.5 * (i.spacing + j.spacing)));
+  }
+  static double rigid_traction(const SurfaceMaterial &i, double depth, double rate)
+  {
+    return contact_traction(
+        depth, rate, rigid_penalty_parameters(i.density, i.sound_speed, i.modulus, i.spacing));
+  }
+
+  // Eq. 43's weight of one particle pair at the kernel value `kernel`
+  // (normal average / central; a wall's mirror image): the mean of A_i V_j
+  // W and A_j V_i W, so that one force acts on both
+  double pair_weight(const SurfaceMaterial &i, const SurfaceMaterial &j, double kernel) const
+  {
+    return 0.5 * area_factor * (i.spacing * j.volume + j.spacing * i.volume) * kernel;
+  }
+  // the colour law's coefficient c_iB of a surface point of material i
+  // (colour_force_coefficient)
+  double colour_coefficient(double traction, const SurfaceMaterial &i, double touching_weight,
+                            double share, const ColourReference &ref) const
+  {
+    return colour_force_coefficient(traction, area_factor * i.spacing, i.volume, touching_weight,
+                                    share, ref);
+  }
+  // the outline law's push at a node (outline_push)
+  double outline_node_push(double traction, const SurfaceMaterial &i, double node_weight,
+                           double touching_kernel, double share) const
+  {
+    return outline_push(traction, area_factor * i.spacing, node_weight, i.volume, touching_kernel,
+                        share);
+  }
+};
 
 // Rim points (fix sphgran/contact rim_points N, a reading beyond the paper):
 // the colour law's energy is sampled at the particles, so the load on a

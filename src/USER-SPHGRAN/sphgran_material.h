@@ -95,9 +95,10 @@ struct MieGrueneisen {
 };
 
 // what the contact laws read of a surface point's material (a particle's,
-// or interpolated along a rim segment): density, sound speed, volume, type
+// or interpolated along a rim segment): density, sound speed, volume, the
+// elastic modulus E and particle spacing d of its type, and the type
 struct SurfaceMaterial {
-  double density, sound_speed, volume;
+  double density, sound_speed, volume, modulus, spacing;
   int type;
 };
 
