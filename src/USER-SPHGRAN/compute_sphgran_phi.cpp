@@ -24,6 +24,8 @@
 #include "force.h"
 #include "modify.h"
 #include "pair_sphgran_elastic.h"
+#include "sphgran_kernel.h"
+#include "sphgran_material.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;

@@ -33,6 +33,7 @@
 #include "pair_sphgran_elastic.h"
 #include "sphgran_contact.h"
 #include "sphgran_gather.h"
+#include "sphgran_kernel.h"
 #include "update.h"
 
 #include <algorithm>
@@ -63,10 +64,11 @@ void sort_by_disk(std::vector<int> &pairs, int first, const tagint *molecule)
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * MathConst::DEG2RAD)),
-    interior(1), model(new ContactModel), every(1), boundary(nullptr), pair(nullptr),
-    list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr),
-    comm_mode(0), contacts_step(-1), foreign_pairs_stale(1), rim_reach(0.0), largest_spacing(0.0),
-    energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
+    interior(1), model(new ContactModel), kernels(nullptr), kernel_row(0), every(1),
+    boundary(nullptr), pair(nullptr), list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1),
+    slots(nullptr), candidate(nullptr), comm_mode(0), contacts_step(-1), foreign_pairs_stale(1),
+    rim_reach(0.0), largest_spacing(0.0), energy_share(nullptr), rim_force(nullptr),
+    rim_normal(nullptr)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -160,6 +162,13 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
 
 /* ---------------------------------------------------------------------- */
 
+inline const CubicSpline2D &FixSPHGranContact::kernel_of(int itype, int jtype) const
+{
+  return kernels[itype * kernel_row + jtype];
+}
+
+/* ---------------------------------------------------------------------- */
+
 FixSPHGranContact::~FixSPHGranContact()
 {
   atom->delete_callback(id, Atom::GROW);
@@ -189,6 +198,8 @@ void FixSPHGranContact::init()
                "Fix sphgran/contact requires pair_style sphgran/elastic: it takes the "
                "colour function, densities and sound speeds from it");
   if (model->law != ContactModel::OUTLINE) pair->request_colour();
+  kernels = pair->kernel_table();
+  kernel_row = atom->ntypes + 1;
 
   const int ntp1 = atom->ntypes + 1;
   detection_sq.assign(ntp1 * ntp1, 0.0);
@@ -197,7 +208,7 @@ void FixSPHGranContact::init()
     for (int b = 1; b < ntp1; b++) {
       // the colour law sees each body's colour with that body's own kernel
       const double d = model->law == ContactModel::COLOUR
-          ? std::max(pair->kernel(a, a).support(), pair->kernel(b, b).support())
+          ? std::max(kernel_of(a, a).support(), kernel_of(b, b).support())
           : contact_distance(pair->particle_spacing(a), pair->particle_spacing(b));
       detection_sq[a * ntp1 + b] = d * d;
       cut = std::max(cut, d);
@@ -363,8 +374,8 @@ void FixSPHGranContact::post_force_normal()
       // Eq. 43 weighs the traction by A_i W_ij V_j; the mean of the i and j
       // weights gives one pair force along n_av, applied to both (linear
       // momentum exact)
-      const double weight = model->pair_weight(material_i, material_j,
-                                               pair->kernel(itype, jtype).value(std::sqrt(rsq)));
+      const double weight =
+          model->pair_weight(material_i, material_j, kernel_of(itype, jtype).value(std::sqrt(rsq)));
       const double fx = traction * weight * n_av.x, fy = traction * weight * n_av.y;
       f[i][0] -= fx;
       f[i][1] -= fy;
@@ -479,14 +490,14 @@ void FixSPHGranContact::detect_rim()
   for (int ii = 0; ii < inum; ii++) {
     const int a = list->ilist[ii];
     const auto &pa = pair->particle(a);
-    double colour = pa.volume * pair->kernel(type[a], type[a]).value(0.0), gx = 0.0, gy = 0.0;
+    double colour = pa.volume * kernel_of(type[a], type[a]).value(0.0), gx = 0.0, gy = 0.0;
     const int *jlist = list->firstneigh[a];
     for (int jj = 0; jj < list->numneigh[a]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (molecule[j] != molecule[a]) continue;
       const double dx = x[a][0] - x[j][0], dy = x[a][1] - x[j][1];
       double w, dw_over_r;
-      pair->kernel(type[a], type[j]).evaluate(std::sqrt(dx * dx + dy * dy), w, dw_over_r);
+      kernel_of(type[a], type[j]).evaluate(std::sqrt(dx * dx + dy * dy), w, dw_over_r);
       colour += pair->volume(j) * w;
       gx += pair->volume(j) * dw_over_r * dx;
       gy += pair->volume(j) * dw_over_r * dy;
@@ -638,7 +649,7 @@ bool FixSPHGranContact::reference_colours()
   for (int i = 0; i < atom->nlocal; i++) {
     const tagint disk = atom->molecule[i];
     if (reference_slope[disk] > 0.0) continue;
-    const CubicSpline2D &kernel = pair->kernel(atom->type[i], atom->type[i]);
+    const CubicSpline2D &kernel = kernel_of(atom->type[i], atom->type[i]);
     const double radius = sample_radius[disk];
     double unwrapped[3];
     domain->unmap(x[i], atom->image[i], unwrapped);
@@ -693,11 +704,11 @@ inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, doubl
   const double r = std::sqrt(rx * rx + ry * ry);
   double w, dw_b = 0.0, dw_a = 0.0, scale;
   if (pi.type == pj.type) {    // one kernel: one evaluation
-    pair->kernel(pi.type, pi.type).evaluate(r, w, dw_b);
+    kernel_of(pi.type, pi.type).evaluate(r, w, dw_b);
     scale = -(c_i * pj.volume + c_j * pi.volume) * dw_b;
   } else {
-    if (c_i != 0.0) pair->kernel(pj.type, pj.type).evaluate(r, w, dw_b);
-    if (c_j != 0.0) pair->kernel(pi.type, pi.type).evaluate(r, w, dw_a);
+    if (c_i != 0.0) kernel_of(pj.type, pj.type).evaluate(r, w, dw_b);
+    if (c_j != 0.0) kernel_of(pi.type, pi.type).evaluate(r, w, dw_a);
     scale = -(c_i * pj.volume * dw_b + c_j * pi.volume * dw_a);
   }
   if (scale == 0.0) return false;    // beyond both supports
@@ -724,7 +735,7 @@ void FixSPHGranContact::foreign_colours(const Point &point, const int *carriers,
   stage_dw_over_r.resize(count);
   for (int p = 0; p < count; p++) {
     const auto &pj = pair->particle(carriers[p]);
-    const CubicSpline2D &kernel = pair->kernel(pj.type, pj.type);    // B's colour
+    const CubicSpline2D &kernel = kernel_of(pj.type, pj.type);    // B's colour
     const double dx = point.x - pj.x, dy = point.y - pj.y;
     stage_r_squared[p] = dx * dx + dy * dy;
     stage_inv_h[p] = kernel.inv_h;
@@ -783,7 +794,7 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
       continue;
     const auto &pa = pair->particle(a);
     const double d_a = pair->particle_spacing(pa.type);
-    const double touching_weight = pair->kernel(pa.type, pa.type).value(d_a);
+    const double touching_weight = kernel_of(pa.type, pa.type).value(d_a);
     const int *carriers = &segment_j[segment_first[s]];
     for (int k = 1; k <= model->rim_points; k++) {
       const double t = (double) k / (model->rim_points + 1);
@@ -971,7 +982,7 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
     const int a = parents[1];
     const auto &pa = pair->particle(a);
     const double d_a = pair->particle_spacing(pa.type);
-    const double touching_kernel = pair->kernel(pa.type, pa.type).value(d_a);
+    const double touching_kernel = kernel_of(pa.type, pa.type).value(d_a);
     Vec2 curve_a[4];
     for (int m = 0; m < 4; m++)
       curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
@@ -1152,7 +1163,7 @@ void FixSPHGranContact::post_force_colour()
           slots[i][2 * nactive] = (double) disk;
           slots[i][2 * nactive++ + 1] = share *
               model->colour_coefficient(traction, material_i,
-                                        pair->kernel(pi.type, pi.type).value(d_i), 0.5, ref);
+                                        kernel_of(pi.type, pi.type).value(d_i), 0.5, ref);
         });
   }
   if (first_run) warn_overlapping_disks(deepest_start, deepest_pair);

@@ -31,6 +31,7 @@ FixStyle(sphgran/contact,FixSPHGranContact);
 
 namespace SPHGRAN {
 struct ColourReference;
+struct CubicSpline2D;
 struct ContactModel;
 }    // namespace SPHGRAN
 
@@ -94,9 +95,13 @@ class FixSPHGranContact : public Fix {
   double cos_critical;             // cos of the critical angle of Eq. 41
   int interior;                    // boundary particles also meet the other disk's interior ones
   SPHGRAN::ContactModel *model;    // the law, its rim points, Eq. 43's contact length
-  bool on_segments;                // the model's rim segments carry the contact
-  int every;                       // steps between boundary re-detections
-  double **boundary;               // per atom: flag (0/1), outward normal x, y
+  // the pair style's kernels (kernel_table) and their row length, from init()
+  const SPHGRAN::CubicSpline2D *kernels;
+  int kernel_row;
+  const SPHGRAN::CubicSpline2D &kernel_of(int itype, int jtype) const;
+  bool on_segments;     // the model's rim segments carry the contact
+  int every;            // steps between boundary re-detections
+  double **boundary;    // per atom: flag (0/1), outward normal x, y
   class PairSPHGranElastic *pair;
   class NeighList *list;
   std::vector<double> detection_sq;    // Eq. 40 distance squared, per type pair

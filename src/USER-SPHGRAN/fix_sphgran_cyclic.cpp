@@ -20,19 +20,22 @@
 
 #include "comm.h"
 #include "error.h"
+#include "sphgran_protocol.h"
 #include "update.h"
 
 #include <cstring>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
+using SPHGRAN::CyclicProtocol;
 
 /* ----------------------------------------------------------------------
    fix ID group sphgran/cyclic amplitude A speed u hold T cycles N [delay t]
 ------------------------------------------------------------------------- */
 
 FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), start_time(0.0), restored(0), restored_elapsed(0.0), restored_step(0.0)
+    Fix(lmp, narg, arg), protocol(new CyclicProtocol), start_time(0.0), restored(0),
+    restored_elapsed(0.0), restored_step(0.0)
 {
   scalar_flag = 1;
   vector_flag = 1;
@@ -50,16 +53,16 @@ FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR, "Fix sphgran/cyclic: keyword {} needs a value", arg[iarg]);
     const char *key = arg[iarg];
     if (strcmp(key, "amplitude") == 0) {
-      protocol.amplitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      protocol->amplitude = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       have[0] = true;
     } else if (strcmp(key, "speed") == 0) {
-      protocol.speed = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      protocol->speed = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       have[1] = true;
     } else if (strcmp(key, "hold") == 0) {
-      protocol.hold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      protocol->hold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       have[2] = true;
     } else if (strcmp(key, "cycles") == 0) {
-      protocol.cycles = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      protocol->cycles = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       have[3] = true;
     } else if (strcmp(key, "delay") == 0) {
       delay = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -75,13 +78,20 @@ FixSPHGranCyclic::FixSPHGranCyclic(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR,
                "Fix sphgran/cyclic needs amplitude, speed, hold and cycles, e.g. "
                "'amplitude 0.02 speed 0.1 hold 1e-3 cycles 10'");
-  if (protocol.amplitude <= 0.0 || protocol.speed <= 0.0)
+  if (protocol->amplitude <= 0.0 || protocol->speed <= 0.0)
     error->all(FLERR, "Fix sphgran/cyclic: amplitude and speed must be > 0");
-  if (protocol.hold < 0.0 || delay < 0.0)
+  if (protocol->hold < 0.0 || delay < 0.0)
     error->all(FLERR, "Fix sphgran/cyclic: hold and delay must be >= 0");
-  if (protocol.cycles < 1) error->all(FLERR, "Fix sphgran/cyclic: cycles must be >= 1");
+  if (protocol->cycles < 1) error->all(FLERR, "Fix sphgran/cyclic: cycles must be >= 1");
 
   start_time = update->atime + (update->ntimestep - update->atimestep) * update->dt + delay;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHGranCyclic::~FixSPHGranCyclic()
+{
+  delete protocol;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -116,14 +126,14 @@ void FixSPHGranCyclic::init()
 // the inward wall travel
 double FixSPHGranCyclic::compute_scalar()
 {
-  return protocol.at(elapsed()).displacement;
+  return protocol->at(elapsed()).displacement;
 }
 
 // 1: inward travel, 2: its rate, 3: cycle (from 1; cycles+1 when done),
 // 4: stage (0 before, 1 compress, 2 hold, 3 expand, 4 hold, 5 done)
 double FixSPHGranCyclic::compute_vector(int n)
 {
-  const auto state = protocol.at(elapsed());
+  const auto state = protocol->at(elapsed());
   if (n == 0) return state.displacement;
   if (n == 1) return state.velocity;
   if (n == 2) return state.cycle;

@@ -26,7 +26,10 @@ FixStyle(sphgran/cyclic,FixSPHGranCyclic);
 #define LMP_FIX_SPHGRAN_CYCLIC_H
 
 #include "fix.h"
-#include "sphgran_protocol.h"
+
+namespace SPHGRAN {
+struct CyclicProtocol;
+}
 
 namespace LAMMPS_NS {
 
@@ -35,6 +38,7 @@ namespace LAMMPS_NS {
 class FixSPHGranCyclic : public Fix {
  public:
   FixSPHGranCyclic(class LAMMPS *, int, char **);
+  ~FixSPHGranCyclic() override;
 
   int setmask() override;
   double compute_scalar() override;
@@ -44,7 +48,7 @@ class FixSPHGranCyclic : public Fix {
   void restart(char *) override;
 
  private:
-  SPHGRAN::CyclicProtocol protocol;
+  SPHGRAN::CyclicProtocol *protocol;
   double start_time;    // simulation time at which the first cycle starts
   // from a restart file: the protocol's time at a step (LAMMPS' own clock
   // restarts from the last run's start when a file was written mid-run)

@@ -26,6 +26,8 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair_sphgran_elastic.h"
+#include "sphgran_kernel.h"
+#include "sphgran_material.h"
 #include "update.h"
 
 #include <algorithm>

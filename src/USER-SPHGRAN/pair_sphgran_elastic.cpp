@@ -31,6 +31,8 @@
 #include "neighbor.h"
 #include "potential_file_reader.h"
 #include "sphgran_elastic.h"
+#include "sphgran_kernel.h"
+#include "sphgran_material.h"
 #include "update.h"
 
 #include <algorithm>
@@ -1048,6 +1050,42 @@ template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
     add2(f[i], force_i);
     desph[i] += dei;
   }
+}
+
+/* ----------------------------------------------------------------------
+   accessors for the contact styles (pair_sphgran_elastic.h)
+------------------------------------------------------------------------- */
+
+const Material &PairSPHGranElastic::material(int type) const
+{
+  return materials[type];
+}
+
+const CubicSpline2D &PairSPHGranElastic::kernel(int itype, int jtype) const
+{
+  return kernels[itype * ntypes_plus_one + jtype];
+}
+
+const CubicSpline2D *PairSPHGranElastic::kernel_table() const
+{
+  return kernels.data();
+}
+
+SurfaceMaterial PairSPHGranElastic::surface_material(int i) const
+{
+  const int type = particles[i].type;
+  return {density(i), sound_speed(i), volume(i), materials[type].E, particle_spacing(type), type};
+}
+
+SurfaceMaterial PairSPHGranElastic::surface_material(int a, int b, double t) const
+{
+  const int type = particles[a].type;
+  return {(1.0 - t) * density(a) + t * density(b),
+          (1.0 - t) * sound_speed(a) + t * sound_speed(b),
+          (1.0 - t) * volume(a) + t * volume(b),
+          materials[type].E,
+          particle_spacing(type),
+          type};
 }
 
 /* ---------------------------------------------------------------------- */

@@ -26,10 +26,15 @@ PairStyle(sphgran/elastic,PairSPHGranElastic);
 #define LMP_PAIR_SPHGRAN_ELASTIC_H
 
 #include "pair.h"
-#include "sphgran_kernel.h"
-#include "sphgran_material.h"
 
 #include <vector>
+
+namespace SPHGRAN {
+struct CubicSpline2D;
+struct Material;
+struct MieGrueneisen;
+struct SurfaceMaterial;
+}    // namespace SPHGRAN
 
 namespace LAMMPS_NS {
 
@@ -67,7 +72,7 @@ class PairSPHGranElastic : public Pair {
   // rho and s of every owned atom advance by dt in the next compute(), from
   // the rates of its first pass; dt = 0 evaluates the state as it is.
   void advance_state_in_next_compute(double dt) { state_dt = dt; }
-  const SPHGRAN::Material &material(int type) const { return materials[type]; }
+  const SPHGRAN::Material &material(int type) const;
   // the pressure of the equation of state (Eq. 27) of owned atom i
   double pressure(int i) const;
 
@@ -88,25 +93,12 @@ class PairSPHGranElastic : public Pair {
   // neighbour b, linear in t (a segment's points do not depend on which
   // of its ends owns it: a law that took the owner's state would push
   // harder on one side of every contact and spin the disks one way)
-  SPHGRAN::SurfaceMaterial surface_material(int i) const
-  {
-    const int type = particles[i].type;
-    return {density(i), sound_speed(i), volume(i), materials[type].E, particle_spacing(type), type};
-  }
-  SPHGRAN::SurfaceMaterial surface_material(int a, int b, double t) const
-  {
-    const int type = particles[a].type;
-    return {(1.0 - t) * density(a) + t * density(b),
-            (1.0 - t) * sound_speed(a) + t * sound_speed(b),
-            (1.0 - t) * volume(a) + t * volume(b),
-            materials[type].E,
-            particle_spacing(type),
-            type};
-  }
-  const SPHGRAN::CubicSpline2D &kernel(int itype, int jtype) const
-  {
-    return kernels[itype * ntypes_plus_one + jtype];
-  }
+  SPHGRAN::SurfaceMaterial surface_material(int i) const;
+  SPHGRAN::SurfaceMaterial surface_material(int a, int b, double t) const;
+  const SPHGRAN::CubicSpline2D &kernel(int itype, int jtype) const;
+  // the kernels of all type pairs, row-major with rows of ntypes + 1 (for
+  // styles that look kernels up in their pair loops; fixed after init)
+  const SPHGRAN::CubicSpline2D *kernel_table() const;
   double particle_spacing(int type) const { return spacing[type][type]; }
   // what the pair loops read of each owned and ghost atom, packed in one
   // cache line; after compute(): the positions, the velocity estimate
