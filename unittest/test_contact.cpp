@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "fix.h"
+#include "fix_sphgran_contact.h"
 #include "modify.h"
 
 #include <algorithm>
@@ -916,6 +917,43 @@ TEST(Wall, BrazilianCentreStressesConverge)
 }
 
 // Two colliding disks make one disk contact: Z = 1, both rattlers.
+// The computes share one gather of the disks' contacts and centres per force
+// evaluation: what they read is the state of the last evaluation, step by
+// step, as two disks approach and touch (centres against the particles' own
+// mean positions, the disk pair's force against the sum of its particle
+// contacts), and asking twice in one step gives the same.
+TEST(Contact, OutputGathersFollowEachEvaluation)
+{
+    Lammps lmp;
+    lmp.cmds(two_disks(1.0, 0.0));
+    lmp.cmd("run 0");
+    auto *contact =
+        dynamic_cast<LAMMPS_NS::FixSPHGranContact *>(lmp.lmp->modify->get_fix_by_id("contact"));
+    ASSERT_NE(contact, nullptr);
+    int touching_steps = 0;
+    for (int k = 0; k < 80; k++) { // they meet after about 2000 steps
+        lmp.cmd("run 50 pre no post no");
+        const double xa = lmp.equal("xcm(a,x)"), xb = lmp.equal("xcm(b,x)");
+        const std::vector<double> centres = contact->disk_centres();
+        EXPECT_NEAR(centres[3], xa, 1e-15) << "step " << 50 * (k + 1);
+        EXPECT_NEAR(centres[6], xb, 1e-15) << "step " << 50 * (k + 1);
+        EXPECT_EQ(contact->disk_centres(), centres);
+        double fx = 0.0;
+        for (const auto &c : contact->particle_contacts())
+            fx += c.disk_i == 1 ? c.fx : -c.fx; // on disk 2 from disk 1
+        const auto disks = contact->disk_contacts();
+        if (fx == 0.0) {
+            EXPECT_TRUE(disks.empty()) << "step " << 50 * (k + 1);
+            continue;
+        }
+        touching_steps++;
+        ASSERT_EQ(disks.size(), 1u);
+        EXPECT_NEAR(disks[0].fx, fx, 1e-12 * std::fabs(fx));
+        EXPECT_EQ(contact->disk_contacts()[0].fx, disks[0].fx);
+    }
+    EXPECT_GT(touching_steps, 2);
+}
+
 TEST(Coordination, TwoTouchingDisks)
 {
     Lammps lmp;

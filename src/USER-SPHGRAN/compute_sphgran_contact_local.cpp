@@ -76,9 +76,9 @@ void ComputeSPHGranContactLocal::init()
 void ComputeSPHGranContactLocal::compute_local()
 {
   invoked_local = update->ntimestep;
-  const auto contacts = contact->disk_contacts();
+  const auto &contacts = contact->disk_contacts();
 
-  const auto centres = contact->disk_centres();
+  const auto &centres = contact->disk_centres();
 
   size_local_rows = 0;
   if ((int) contacts.size() > nmax_rows) {

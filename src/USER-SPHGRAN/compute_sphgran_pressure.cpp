@@ -108,8 +108,8 @@ void ComputeSPHGranPressure::compute_vector()
   wall->boundary_stress(vector, area);
   vector[WALL_P] = -0.5 * (vector[WALL_XX] + vector[WALL_YY]);
 
-  const auto contacts = contact->disk_contacts();
-  const auto centres = contact->disk_centres();
+  const auto &contacts = contact->disk_contacts();
+  const auto &centres = contact->disk_centres();
   double network[3] = {0.0, 0.0, 0.0};
   for (const auto &c : contacts) {
     double l[3] = {centres[3 * c.b] - centres[3 * c.a], centres[3 * c.b + 1] - centres[3 * c.a + 1],

@@ -95,7 +95,7 @@ void ComputeSPHGranPsi6::init()
 void ComputeSPHGranPsi6::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  const auto centres = contact->disk_centres();
+  const auto &centres = contact->disk_centres();
   const int slots = (int) centres.size() / 3;
   std::vector<double> local(slots, 0.0), area(slots, 0.0);
   for (int i = 0; i < atom->nlocal; i++)

@@ -64,11 +64,11 @@ void sort_by_disk(std::vector<int> &pairs, int first, const tagint *molecule)
 
 FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), threshold(0.875), cos_critical(std::cos(70.0 * MathConst::DEG2RAD)),
-    interior(1), model(new ContactModel), kernels(nullptr), kernel_row(0), every(1),
-    boundary(nullptr), pair(nullptr), list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1),
-    slots(nullptr), candidate(nullptr), comm_mode(0), contacts_step(-1), foreign_pairs_stale(1),
-    rim_reach(0.0), largest_spacing(0.0), energy_share(nullptr), rim_force(nullptr),
-    rim_normal(nullptr)
+    interior(1), model(new ContactModel), kernels(nullptr), kernel_row(0), evaluation(0),
+    gathered_contacts(-1), gathered_centres(-1), every(1), boundary(nullptr), pair(nullptr),
+    list(nullptr), stats{0.0, 0.0, 0.0, 0.0}, detect_now(1), slots(nullptr), candidate(nullptr),
+    comm_mode(0), contacts_step(-1), foreign_pairs_stale(1), rim_reach(0.0), largest_spacing(0.0),
+    energy_share(nullptr), rim_force(nullptr), rim_normal(nullptr)
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
@@ -298,6 +298,7 @@ void FixSPHGranContact::update_normals()
 void FixSPHGranContact::post_force(int vflag)
 {
   v_init(vflag);
+  evaluation++;    // the gathers of the last evaluation are stale
   if (model->law == ContactModel::OUTLINE) {
     post_force_outline();
     return;
@@ -624,7 +625,7 @@ bool FixSPHGranContact::reference_colours()
   MPI_Allreduce(&local_missing, &missing, 1, MPI_INT, MPI_MAX, world);
   if (!missing) return false;
 
-  const std::vector<double> centres = disk_centres();
+  const std::vector<double> &centres = disk_centres();
   // per disk: area, and the sum and count of its particle spacings
   std::vector<double> local(3 * (ndisks + 1), 0.0), sums(3 * (ndisks + 1), 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
@@ -1293,8 +1294,12 @@ void FixSPHGranContact::restart(char *buf)
    all particle contacts go to rank 0, which sums them per disk pair
 ------------------------------------------------------------------------- */
 
-std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
+const std::vector<FixSPHGranContact::DiskContact> &FixSPHGranContact::disk_contacts()
 {
+  if (gathered_contacts == evaluation) return disk_contact_cache;
+  gathered_contacts = evaluation;
+  std::vector<DiskContact> &result = disk_contact_cache;
+  result.clear();
   particle_contacts();
   constexpr int NRECORD = 6;
   std::vector<double> mine;
@@ -1308,7 +1313,6 @@ std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
   const auto all = SPHGRAN::gather_on_root(mine, MPI_DOUBLE, world);
   const int total = (int) all.size();
 
-  std::vector<DiskContact> result;
   if (comm->me != 0) return result;
   // force and force-weighted point sums per disk pair (output time only)
   std::map<std::pair<tagint, tagint>, std::vector<double>> pairs;
@@ -1333,12 +1337,16 @@ std::vector<FixSPHGranContact::DiskContact> FixSPHGranContact::disk_contacts()
 
 /* ---------------------------------------------------------------------- */
 
-std::vector<double> FixSPHGranContact::disk_centres()
+const std::vector<double> &FixSPHGranContact::disk_centres()
 {
+  if (gathered_centres == evaluation) return disk_centre_cache;
+  gathered_centres = evaluation;
   tagint local_max = 0, ndisks = 0;
   for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
   MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  std::vector<double> local(3 * (ndisks + 1), 0.0), centres(3 * (ndisks + 1), 0.0);
+  std::vector<double> local(3 * (ndisks + 1), 0.0);
+  std::vector<double> &centres = disk_centre_cache;
+  centres.assign(3 * (ndisks + 1), 0.0);
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; i++) {
     double unwrapped[3];

@@ -72,15 +72,16 @@ class FixSPHGranContact : public Fix {
 
   // the particle contacts of all ranks summed per pair of disks (a < b), on
   // rank 0 (empty on the others); collective. Force on b from a, and the
-  // force-weighted mean of the particle-pair midpoints.
+  // force-weighted mean of the particle-pair midpoints. Gathered once per
+  // force evaluation, however many computes ask (this and disk_centres).
   struct DiskContact {
     tagint a, b;
     double fx, fy, x, y;
   };
-  std::vector<DiskContact> disk_contacts();
+  const std::vector<DiskContact> &disk_contacts();
   // centroid x, y and particle count of each disk (index = molecule ID, 0
   // unused) from unwrapped positions, on all ranks; collective
-  std::vector<double> disk_centres();
+  const std::vector<double> &disk_centres();
 
   // the rim points (rim_points N), for fix sphgran/wall: N, the rim
   // segments of the last build (4 atoms each: prev, a, b, next; a owned,
@@ -98,6 +99,10 @@ class FixSPHGranContact : public Fix {
   // the pair style's kernels (kernel_table) and their row length, from init()
   const SPHGRAN::CubicSpline2D *kernels;
   int kernel_row;
+  // post_force calls so far, and the one each output gather was made for
+  bigint evaluation, gathered_contacts, gathered_centres;
+  std::vector<DiskContact> disk_contact_cache;
+  std::vector<double> disk_centre_cache;
   const SPHGRAN::CubicSpline2D &kernel_of(int itype, int jtype) const;
   bool on_segments;     // the model's rim segments carry the contact
   int every;            // steps between boundary re-detections
