@@ -421,3 +421,49 @@ TEST(AtomStyle, TensorsHaveTheirOwnNamesAndShapes)
     EXPECT_GT(largest, 1e5);
     ::testing::Test::RecordProperty("largest_deviatoric_stress", as_text(largest));
 }
+
+// A data file keeps what the style's Atoms and Velocities lines hold
+// (molecule, mass, rho, x, v) for every atom; read back, the stress arrays
+// exist with their shape and start from zero (a data file does not carry
+// them), and the run goes on.
+TEST(AtomStyle, DataFileRoundTrip)
+{
+    const std::string file = "sphgran_data_test.data";
+    std::vector<double> x, y, vx, rho, mass;
+    {
+        Lammps lmp;
+        lmp.cmds(disk_scene(37, ""));
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "variable vx atom -40*x",
+                  "velocity all set v_vx NULL NULL", "run 50", "write_data " + file});
+        x    = lmp.gather(Lammps::X);
+        y    = lmp.gather(Lammps::Y);
+        vx   = lmp.gather(Lammps::VX);
+        rho  = lmp.gather(Lammps::RHO);
+        mass = lmp.gather(Lammps::MASS);
+    }
+    Lammps lmp;
+    auto scene = disk_scene(37, "");
+    scene.erase(std::find(scene.begin(), scene.end(), "create_box 1 box"));
+    scene.erase(std::find_if(scene.begin(), scene.end(), [](const std::string &c) {
+        return c.rfind("region box", 0) == 0;
+    }));
+    scene.insert(scene.begin() + 4, "read_data " + file);
+    lmp.cmds(scene);
+    std::remove(file.c_str());
+    // LAMMPS writes rho with 16 significant digits
+    const auto rho_read = lmp.gather(Lammps::RHO);
+    for (size_t i = 0; i < rho.size(); i++)
+        EXPECT_NEAR(rho_read[i], rho[i], 1e-15 * rho[i]);
+    lmp.cmds({"fix int all sphgran/integrate", "run 0"});
+    EXPECT_EQ(lmp.gather(Lammps::X), x);
+    EXPECT_EQ(lmp.gather(Lammps::Y), y);
+    EXPECT_EQ(lmp.gather(Lammps::VX), vx);
+    EXPECT_EQ(lmp.gather(Lammps::MASS), mass);
+    EXPECT_EQ(lmp.equal("count(all)"), 37.0);
+    void *handle = lmp.lmp;
+    EXPECT_EQ(lammps_extract_atom_size(handle, "d2_sphgran_stress", LMP_SIZE_COLS), 3);
+    EXPECT_EQ(max_abs(lmp.gather(Lammps::SXX)), 0.0);
+    lmp.cmd("run 20");
+    EXPECT_GT(max_abs(lmp.gather(Lammps::SXX)), 0.0);
+}
