@@ -4,6 +4,7 @@ SPH disks (bench/stability/in.impact), and where DEM fails: the packing
 fraction at which the DEM twin's overlaps pass 10% of the radius.
 
 Usage: bench/stability.py LMP OUT_DIR [--particles 19] [--jobs 2] [--dem DEM_RUN_DIR]
+                          [--contact "normal outline"]
 
 For each cell (time step as a fraction of the stable step, impact speed,
 artificial viscosity on/off, artificial stress on/off, boundary threshold)
@@ -76,12 +77,13 @@ def classify(log_text):
     return "stable", penetration
 
 
-def run_cell(lmp, particles, fraction, speed, options, threshold):
+def run_cell(lmp, particles, fraction, speed, options, threshold, contact=""):
     with tempfile.TemporaryDirectory() as tmp:
         log = os.path.join(tmp, "log")
         subprocess.run([lmp, "-in", "in.impact", "-var", "P", str(particles), "-var", "speed", str(speed),
                         "-var", "fraction", str(fraction), "-var", "pair_options", options, "-var",
-                        "threshold", str(threshold), "-log", log, "-screen", "none"],
+                        "threshold", str(threshold), "-var", "contact", contact, "-log", log,
+                        "-screen", "none"],
                        cwd=os.path.join(HERE, "stability"), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
         text = open(log).read() if os.path.exists(log) else "ERROR: LAMMPS wrote no log"
     return classify(text)
@@ -105,6 +107,7 @@ def main(argv=None):
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--dem", help="run directory of examples/jamming-dem (its jamming-dem.dat)")
     parser.add_argument("--quick", action="store_true", help="four cells of the first panel (the ctest smoke run)")
+    parser.add_argument("--contact", default="", help="more fix sphgran/contact keywords, e.g. 'normal outline'")
     args = parser.parse_args(argv)
     global FRACTIONS, SPEEDS, PANELS
     if args.quick:
@@ -114,7 +117,7 @@ def main(argv=None):
     cells = [(p, f, s) for p in range(len(PANELS)) for f in FRACTIONS for s in SPEEDS]
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         results = list(pool.map(lambda c: run_cell(lmp, args.particles, c[1], c[2], PANELS[c[0]][1],
-                                                   PANELS[c[0]][2]), cells))
+                                                   PANELS[c[0]][2], args.contact), cells))
     with open(os.path.join(args.out_dir, "stability.csv"), "w", newline="") as out:
         writer = csv.writer(out)
         writer.writerow(["panel", "pair_options", "threshold", "dt_fraction", "speed_m_s", "outcome",
@@ -145,11 +148,12 @@ def main(argv=None):
         ax.set_ylabel("dt / stable dt")
     handles = [plt.Rectangle((0, 0), 1, 1, color=colours(k)) for k in range(len(OUTCOMES))]
     fig.legend(handles, OUTCOMES, loc="lower center", ncol=len(OUTCOMES))
-    fig.suptitle(f"head-on collision of two {args.particles}-particle SPH disks")
+    law = f", contact {args.contact}" if args.contact else ""
+    fig.suptitle(f"head-on collision of two {args.particles}-particle SPH disks{law}")
     fig.tight_layout(rect=(0, 0.05, 1, 0.97))
     fig.savefig(os.path.join(args.out_dir, "stability.png"), dpi=100)
 
-    lines = [f"# Stability map: two {args.particles}-particle disks, head-on\n",
+    lines = [f"# Stability map: two {args.particles}-particle disks, head-on{law}\n",
              "| panel | " + " | ".join(f"{s} m/s" for s in SPEEDS) + " |",
              "| --- | " + " | ".join("---" for _ in SPEEDS) + " |"]
     for p in range(len(PANELS)):
