@@ -82,6 +82,8 @@ TEST(BadInput, OnlyTwoDimensions)
 
 TEST(BadInput, StylesUsedTogetherWrongly)
 {
+    expect_error({"units si", "dimension 2", "boundary f f p"}, "atom_style hybrid sphere sphgran",
+                 "Atom style sphgran cannot be part of atom_style hybrid");
     expect_error(one_disk(), "run 0", "needs fix sphgran/integrate");
     auto scene = one_disk();
     scene.push_back("pair_style zero 1e-3");

@@ -33,6 +33,12 @@ static constexpr int NTENSOR = 3;    // xx, yy, xy of a symmetric 2D tensor
 
 AtomVecSPHGran::AtomVecSPHGran(LAMMPS *lmp) : AtomVec(lmp)
 {
+  // atom->avec is set while atom_style hybrid creates its sub-styles, whose
+  // grow() it does not forward (the tensors would keep a stale size)
+  if (atom->avec)
+    error->all(FLERR,
+               "Atom style sphgran cannot be part of atom_style hybrid: use atom_style sphgran "
+               "alone (fix property/atom adds per-atom values to it)");
   molecular = Atom::ATOMIC;
   mass_type = PER_ATOM;
   forceclearflag = 1;
