@@ -216,7 +216,9 @@ void AtomVecSPHGran::data_atom_post(int ilocal)
   vest[ilocal][0] = v[ilocal][0];
   vest[ilocal][1] = v[ilocal][1];
   vest[ilocal][2] = v[ilocal][2];
-  desph[ilocal] = drho[ilocal] = 0.0;
+  // a data file carries neither e nor the stress: they start from zero,
+  // as for a created particle (AtomVec::data_atom leaves them unset)
+  esph[ilocal] = desph[ilocal] = drho[ilocal] = 0.0;
   for (int c = 0; c < NTENSOR; c++)
     deviatoric_stress[ilocal][c] = deviatoric_stress_rate[ilocal][c] = 0.0;
 }
