@@ -598,6 +598,17 @@ TEST(Wall, TakesTheContactFixsModel)
                   "fix wall all sphgran/wall xhi 0.0031 area 0.7"});
     expect_error(scene, "run 0",
                  "area 0.7 differs from fix sphgran/contact contact's 0.5.*give area there only");
+    // the model is taken at each run: without the contact fix the wall is
+    // back to its own area (1)
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, ""));
+    const double position = RADIUS - 0.15 * ring_spacing(61, RADIUS);
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact area 0.5",
+              "fix wall all sphgran/wall xhi " + std::to_string(position), "run 0"});
+    const double with_contact = -lmp.equal("fcm(all,x)");
+    lmp.cmds({"unfix contact", "run 0"});
+    EXPECT_NEAR(-lmp.equal("fcm(all,x)") / with_contact, 2.0, 1e-12);
 }
 
 TEST(Wall, RimPointsNeedTheContactFixFirst)

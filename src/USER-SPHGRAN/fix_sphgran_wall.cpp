@@ -59,8 +59,8 @@ double inward_sign(int face)
 ------------------------------------------------------------------------- */
 
 FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), have_previous(0), model(new ContactModel), area_given(false), mirror(0),
-    force_flag(0), pair(nullptr), contact(nullptr)
+    Fix(lmp, narg, arg), have_previous(0), model(new ContactModel), own_area(1.0),
+    area_given(false), mirror(0), force_flag(0), pair(nullptr), contact(nullptr)
 {
   comm_reverse = 2;
   vector_flag = 1;
@@ -91,9 +91,9 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
       else
         constant_position[face] = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
     } else if (strcmp(arg[iarg], "area") == 0) {
-      model->area_factor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      own_area = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       area_given = true;
-      if (model->area_factor <= 0.0)
+      if (own_area <= 0.0)
         error->all(FLERR,
                    "Fix sphgran/wall: area (contact length per particle, in d0) must be > 0");
     } else if (strcmp(arg[iarg], "law") == 0) {
@@ -164,8 +164,8 @@ void FixSPHGranWall::init()
       contact_index = n;
     }
   }
-  // one contact model: fix sphgran/contact's, where there is one
-  const double own_area = model->area_factor;
+  // one contact model: fix sphgran/contact's, where there is one (at each
+  // init: the contact fix may have come or gone since the last run)
   if (contact) {
     *model = contact->contact_model();
     if (area_given && own_area != model->area_factor)

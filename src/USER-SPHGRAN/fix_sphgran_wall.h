@@ -81,6 +81,7 @@ class FixSPHGranWall : public Fix {
   // fix sphgran/contact's model (init), or without that fix the colour law
   // with this wall's area
   SPHGRAN::ContactModel *model;
+  double own_area;    // the wall's area keyword (1 if not given)
   bool area_given;
   int mirror;    // law mirror instead of the colour law
   double wall_force[NFACES], wall_force_all[NFACES];
