@@ -24,7 +24,6 @@
 #include "force.h"
 #include "modify.h"
 #include "pair_sphgran_elastic.h"
-#include "sphgran_kernel.h"
 #include "sphgran_material.h"
 #include "update.h"
 

@@ -26,7 +26,6 @@
 #include "math_const.h"
 #include "modify.h"
 #include "pair_sphgran_elastic.h"
-#include "sphgran_kernel.h"
 #include "sphgran_material.h"
 #include "sphgran_order.h"
 #include "update.h"

@@ -25,8 +25,6 @@
 #include "memory.h"
 #include "pair_sphgran_elastic.h"
 #include "sphgran_elastic.h"
-#include "sphgran_kernel.h"
-#include "sphgran_material.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;

@@ -222,9 +222,7 @@ void FixSPHGranContact::init()
   if (model->law == ContactModel::OUTLINE)
     cut = largest_spacing + 4.0 * rim_reach + 2.0 * neighbor->skin;
   if (model->law == ContactModel::COLOUR && model->rim_points > 0) cut += rim_reach;
-  if (model->law == ContactModel::OUTLINE ||
-      (model->law == ContactModel::COLOUR && model->rim_points > 0))
-    comm->cutghostuser = std::max(comm->cutghostuser, cut + neighbor->skin);
+  if (on_segments) comm->cutghostuser = std::max(comm->cutghostuser, cut + neighbor->skin);
   // forces go to owned atoms only (post_force comes after the reverse
   // communication of forces), so every rank sees each pair it owns a side
   // of; the colour law sums over all of a particle's foreign neighbours
@@ -232,7 +230,7 @@ void FixSPHGranContact::init()
   // perpetual one would become the parent that LAMMPS trims the pair
   // style's half list from (with a zero cutoff in this version: an empty
   // list); an occasional list, built at each reneighbouring, is never one
-  const bool own_build = model->rim_points > 0 || model->law == ContactModel::OUTLINE;
+  const bool own_build = on_segments;
   auto req = neighbor->add_request(
       this,
       (model->law == ContactModel::COLOUR || model->law == ContactModel::OUTLINE
@@ -343,6 +341,7 @@ void FixSPHGranContact::post_force_normal()
     if (!i_boundary && !interior) continue;
     const int itype = type[i];
     const double d_i = pair->particle_spacing(itype);
+    const SurfaceMaterial material_i = pair->surface_material(i);
     const Vec2 n_i = {boundary[i][NORMAL_X], boundary[i][NORMAL_Y]};
     const int *jlist = firstneigh[i];
 
@@ -367,8 +366,7 @@ void FixSPHGranContact::post_force_normal()
       if (depth <= 0.0) continue;
       const double rate =
           penetration_rate({vest[i][0], vest[i][1]}, {vest[j][0], vest[j][1]}, n_av);
-      const SurfaceMaterial material_i = pair->surface_material(i),
-                            material_j = pair->surface_material(j);
+      const SurfaceMaterial material_j = pair->surface_material(j);
       const double traction = ContactModel::traction(material_i, material_j, depth, rate);
       if (traction <= 0.0) continue;
 
@@ -1136,6 +1134,7 @@ void FixSPHGranContact::post_force_colour()
     if (candidate[i] == 0.0) continue;
     const auto &pi = pair->particle(i);
     const double d_i = pair->particle_spacing(pi.type);
+    const SurfaceMaterial material_i = pair->surface_material(i);
     const double share = energy_share_of(i);
     const Point point = {pi.x, pi.y, pi.vx, pi.vy};
     int nactive = 0;
@@ -1146,7 +1145,6 @@ void FixSPHGranContact::post_force_colour()
           const double depth = colour_penetration(colour, ref, d_i);
           slots[i][DEEPEST] = std::max(slots[i][DEEPEST], depth / d_i);
           if (depth <= 0.0) return;
-          const SurfaceMaterial material_i = pair->surface_material(i);
           const double traction = ContactModel::traction(
               material_i, pair->surface_material(nearest), depth, rate / ref.slope);
           deepest = std::max(deepest, depth / d_i);

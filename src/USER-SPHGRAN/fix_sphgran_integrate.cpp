@@ -26,7 +26,6 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair_sphgran_elastic.h"
-#include "sphgran_kernel.h"
 #include "sphgran_material.h"
 #include "update.h"
 
