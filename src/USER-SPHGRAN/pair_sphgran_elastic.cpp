@@ -65,7 +65,7 @@ enum {
   NGRADIENT
 };
 static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == CORR_XX + 1 &&
-                  DRHO == CORR_YY + 1 && XSPH_Y == XSPH_X + 1,
+                  DRHO == CORR_YY + 1 && XSPH_Y == XSPH_X + 1 && ART_CORR_XY == ART_CORR_XX + 1,
               "pass 1 updates these in pairs");
 
 // two doubles in one SSE register (the vector extension of GCC, Clang and
@@ -535,7 +535,10 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   grow_scratch();
 
-  compute_gradients();
+  if (corrected_momentum_flag && artificial_stress_flag)
+    compute_gradients<true>();
+  else
+    compute_gradients<false>();
   if (force->newton_pair) {
     comm_stage = STAGE_GRADIENTS;
     comm->reverse_comm(this);
@@ -550,10 +553,14 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    pass 1 over pairs of the same disk: continuity (Eq. 7), the velocity
-   gradient sums and their correction matrix, XSPH sums (Eq. 26)
+   gradient sums and their correction matrix, XSPH sums (Eq. 26), the
+   artificial stress factors f_ij^n (Eq. 17) that pass 2 reads, and with
+   ARTIFICIAL_CORRECTION (momentum corrected) the artificial stress's
+   correction matrix Bf_i = sum_j m_j f_ij^n (x_j - x_i) (x) grad_i W_ij
+   that makes it couple-free (see compute_pair_forces)
 ------------------------------------------------------------------------- */
 
-void PairSPHGranElastic::compute_gradients()
+template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients()
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -566,6 +573,8 @@ void PairSPHGranElastic::compute_gradients()
   const int nclear = newton_pair ? nlocal + atom->nghost : nlocal;
   const int ntp1 = atom->ntypes + 1;
   const double xsph_scale = xsph_flag ? xsph_epsilon : 0.0;
+  const double n_exponent = artificial_stress_exponent;
+  const bool exponent_is_4 = n_exponent == 4.0;
 
   memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
   const int nall = nlocal + atom->nghost;
@@ -588,14 +597,16 @@ void PairSPHGranElastic::compute_gradients()
     pair_j.resize(listed + listed / 8);
     pair_w.resize(pair_j.size());
     pair_dw_over_r.resize(pair_j.size());
+    pair_stress_factor.resize(pair_j.size());
   }
   first_pair.resize(inum + 1);
   stage.resize(most_neighbours);
   int *j_out = pair_j.data();
   double *w_out = pair_w.data(), *dw_out = pair_dw_over_r.data();
+  double *fn_out = pair_stress_factor.data();
   double *stage_rsq = stage.r_squared.data(), *stage_inv_h = stage.inv_h.data();
   double *stage_alpha = stage.alpha_d.data(), *stage_rho = stage.rho.data();
-  double *stage_xsph = stage.xsph_weight.data();
+  double *stage_xsph = stage.xsph_weight.data(), *stage_inv_ws = stage.inv_w_spacing.data();
   int npairs = 0;
 
   for (int ii = 0; ii < inum; ii++) {
@@ -625,13 +636,17 @@ void PairSPHGranElastic::compute_gradients()
       stage_inv_h[n] = kernels[pair_index].inv_h;
       stage_alpha[n] = kernels[pair_index].alpha_d;
       stage_rho[n] = pj.rho;
+      stage_inv_ws[n] = inv_w_spacing[pair_index];
       n++;
     }
-    double *w_i = w_out + npairs, *dw_i = dw_out + npairs;
+    double *w_i = w_out + npairs, *dw_i = dw_out + npairs, *fn_i = fn_out + npairs;
     const int *j_i = j_out + npairs;
     evaluate_pairs(n, stage_rsq, stage_inv_h, stage_alpha, w_i, dw_i);
     // XSPH weight with the mean density of the pair (Eq. 26)
     for (int p = 0; p < n; p++) stage_xsph[p] = 2.0 * xsph_scale * w_i[p] / (rhoi + stage_rho[p]);
+    if (artificial_stress_flag)
+      for (int p = 0; p < n; p++)
+        fn_i[p] = artificial_stress_factor(w_i[p], stage_inv_ws[p], n_exponent, exponent_is_4);
 
     // i's sums stay in registers (the j updates below could alias them in
     // memory), two at a time: (v_j - v_i)_x grad W, (v_j - v_i)_y grad W,
@@ -640,6 +655,8 @@ void PairSPHGranElastic::compute_gradients()
     const double2 volume_mass_i = {vol_i, mi};
     double2 grad_x_i = {0.0, 0.0}, grad_y_i = grad_x_i, corr_x_i = grad_x_i;
     double2 corr_yy_drho_i = grad_x_i, xsph_i = grad_x_i;
+    double2 art_corr_x_i = grad_x_i;    // Bf_i: (xx, xy), and yy
+    double art_corr_yy_i = 0.0;
     for (int p = 0; p < n; p++) {
       const int j = j_i[p];
       const Particle &pj = particles[j];
@@ -659,6 +676,12 @@ void PairSPHGranElastic::compute_gradients()
       corr_x_i += volume_mass_j[0] * corr_x;
       corr_yy_drho_i += volume_mass_j * corr_yy_drho;
       xsph_i -= (volume_mass_j[1] * xsph_w) * dv;
+      // (x_j - x_i) (x) grad_i W = -(dW/dr / r) d (x) d, the same seen from j
+      const double art_c = ARTIFICIAL_CORRECTION ? -fn_i[p] * dw_over_r : 0.0;
+      if (ARTIFICIAL_CORRECTION) {
+        art_corr_x_i += (volume_mass_j[1] * art_c * d[0]) * d;
+        art_corr_yy_i += volume_mass_j[1] * art_c * d[1] * d[1];
+      }
 
       if (newton_pair || j < nlocal) {
         double *sj = gradient_sums + NGRADIENT * j;
@@ -667,6 +690,10 @@ void PairSPHGranElastic::compute_gradients()
         add2(sj + CORR_XX, vol_i * corr_x);
         add2(sj + CORR_YY, volume_mass_i * corr_yy_drho);
         add2(sj + XSPH_X, (mi * xsph_w) * dv);
+        if (ARTIFICIAL_CORRECTION) {
+          add2(sj + ART_CORR_XX, (mi * art_c * d[0]) * d);
+          sj[ART_CORR_YY] += mi * art_c * d[1] * d[1];
+        }
       }
     }
     double *sums_i = gradient_sums + NGRADIENT * i;
@@ -675,62 +702,21 @@ void PairSPHGranElastic::compute_gradients()
     add2(sums_i + CORR_XX, corr_x_i);
     add2(sums_i + CORR_YY, corr_yy_drho_i);
     add2(sums_i + XSPH_X, xsph_i);
+    if (ARTIFICIAL_CORRECTION) {
+      add2(sums_i + ART_CORR_XX, art_corr_x_i);
+      sums_i[ART_CORR_YY] += art_corr_yy_i;
+    }
     npairs += n;
   }
   first_pair[inum] = npairs;
   if (colour_flag) compute_colour();
-  if (corrected_momentum_flag && artificial_stress_flag) compute_artificial_stress_correction();
-}
-
-/* ----------------------------------------------------------------------
-   momentum corrected: Bf_i = sum_j m_j f_ij^n (x_j - x_i) (x) grad_i W_ij,
-   the correction that makes the artificial stress couple-free (see
-   compute_pair_forces), from the pairs of pass 1
-------------------------------------------------------------------------- */
-
-void PairSPHGranElastic::compute_artificial_stress_correction()
-{
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const bool exponent_is_4 = artificial_stress_exponent == 4.0;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const Particle &pi = particles[i];
-    double xx = 0.0, xy = 0.0, yy = 0.0;
-    for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
-      const int j = pair_j[p];
-      const Particle &pj = particles[j];
-      const double fn =
-          artificial_stress_factor(pair_w[p], inv_w_spacing[pi.type * ntypes_plus_one + pj.type],
-                                   artificial_stress_exponent, exponent_is_4);
-      // (x_j - x_i) (x) grad_i W = -(dW/dr / r) d (x) d, the same seen from j
-      const double dx = pi.x - pj.x, dy = pi.y - pj.y;
-      const double c = -fn * pair_dw_over_r[p];
-      xx += pj.mass * c * dx * dx;
-      xy += pj.mass * c * dx * dy;
-      yy += pj.mass * c * dy * dy;
-      if (newton_pair || j < nlocal) {
-        double *sj = gradient_sums + NGRADIENT * j;
-        sj[ART_CORR_XX] += pi.mass * c * dx * dx;
-        sj[ART_CORR_XY] += pi.mass * c * dx * dy;
-        sj[ART_CORR_YY] += pi.mass * c * dy * dy;
-      }
-    }
-    double *si = gradient_sums + NGRADIENT * i;
-    si[ART_CORR_XX] += xx;
-    si[ART_CORR_XY] += xy;
-    si[ART_CORR_YY] += yy;
-  }
 }
 
 void PairSPHGranElastic::PairStage::resize(int n)
 {
   if ((int) r_squared.size() >= n) return;
-  for (auto *column : {&r_squared, &inv_h, &alpha_d, &rho, &xsph_weight, &v_dot_x, &h,
-                       &mean_sound_speed, &mean_density, &viscosity})
+  for (auto *column : {&r_squared, &inv_h, &alpha_d, &rho, &xsph_weight, &inv_w_spacing, &v_dot_x,
+                       &h, &mean_sound_speed, &mean_density, &viscosity})
     column->resize(n);
 }
 
@@ -936,8 +922,6 @@ template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
   double *desph = atom->desph;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
-  const double n_exponent = artificial_stress_exponent;
-  const bool integer_exponent_4 = (n_exponent == 4.0);
   const bool book_artificial_work = artificial_stress_work_flag;
 
   const int inum = list->inum;
@@ -962,7 +946,7 @@ template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
     double dei = 0.0;
     const int itype = pi.type;
     const int *j_i = pair_j.data() + first_pair[ii];
-    const double *w_i = pair_w.data() + first_pair[ii];
+    const double *fn_i = pair_stress_factor.data() + first_pair[ii];
     const double *dw_i = pair_dw_over_r.data() + first_pair[ii];
     const int n = first_pair[ii + 1] - first_pair[ii];
 
@@ -984,17 +968,13 @@ template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
     for (int p = 0; p < n; p++) {
       const int j = j_i[p];
       const Particle &pj = particles[j];
-      const int pair_index = itype * ntypes_plus_one + pj.type;
       const double2 d = position_i - load2(&pj.x);
       const double2 dv = velocity_i - load2(&pj.vx);
       const double2 g = dw_i[p] * d;    // grad_i W_ij
       const double *tj = stress_terms + NSTRESS * j;
       const double mj = pj.mass;
       const double viscosity = viscosity_flag ? stage_viscosity[p] : 0.0;
-      const double fn = artificial_stress_flag
-          ? artificial_stress_factor(w_i[p], inv_w_spacing[pair_index], n_exponent,
-                                     integer_exponent_4)
-          : 0.0;
+      const double fn = artificial_stress_flag ? fn_i[p] : 0.0;
 
       if (CORRECTED) {
         const double2 p_g =

@@ -136,12 +136,13 @@ class PairSPHGranElastic : public Pair {
   // and walked again in pass 2, so that pass 2 evaluates no kernels
   std::vector<int> pair_j;
   std::vector<double> pair_w, pair_dw_over_r;
-  std::vector<int> first_pair;    // per ilist entry, and one past the end
+  std::vector<double> pair_stress_factor;    // f_ij^n of Eq. 17, with the artificial stress
+  std::vector<int> first_pair;               // per ilist entry, and one past the end
   // one particle's pairs, staged column by column so that the kernel and the
   // XSPH weights (pass 1) and the artificial viscosity (pass 2) are computed
   // by vectorised loops
   struct PairStage {
-    std::vector<double> r_squared, inv_h, alpha_d, rho, xsph_weight;
+    std::vector<double> r_squared, inv_h, alpha_d, rho, xsph_weight, inv_w_spacing;
     std::vector<double> v_dot_x, h, mean_sound_speed, mean_density, viscosity;
     void resize(int n);
   } stage;
@@ -156,9 +157,8 @@ class PairSPHGranElastic : public Pair {
 
   void allocate();
   void grow_scratch();
-  void compute_gradients();
+  template <bool ARTIFICIAL_CORRECTION> void compute_gradients();
   void compute_colour();
-  void compute_artificial_stress_correction();
   void update_particles();
   void compute_forces(int, int);
   template <bool CORRECTED> void compute_pair_forces();
