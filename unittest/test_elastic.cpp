@@ -158,10 +158,10 @@ TEST(ElasticDisk, VibratingDiskConservesEnergy)
 // kicks and drifts keep that balance. Over 10,000 steps a strained,
 // spinning disk keeps its angular momentum to round-off without XSPH
 // (< 1e-8 asserted) while the paper's Eq. 16 changes it by 1e-4 (asserted
-// above 1e-6, so that the scene does test the couple). XSPH moves the
-// positions with the smoothed velocity of the step before, which is not
-// couple-free against the current velocities: with it (the default) the
-// corrected form's change is recorded (2e-6 at 61 particles).
+// above 1e-6, so that the scene does test the couple). With XSPH (the
+// default) as well: the drift sums it from the velocities it adds it to,
+// which makes it couple-free (< 1e-8 asserted; from the velocities of the
+// step before, as until 2026-12-18, it changed by 2e-6 at 61 particles).
 TEST(ElasticDisk, CorrectedMomentumConservesAngularMomentum)
 {
     for (int particles : {61, 127}) {
@@ -172,6 +172,7 @@ TEST(ElasticDisk, CorrectedMomentumConservesAngularMomentum)
         const double with_xsph =
             spinning_disk_angular_momentum_change(particles, "momentum corrected", 10000);
         EXPECT_LT(std::fabs(corrected), 1e-8) << particles;
+        EXPECT_LT(std::fabs(with_xsph), 1e-8) << particles;
         EXPECT_GT(std::fabs(paper), 1e-6) << particles;
         const std::string tag = std::to_string(particles);
         ::testing::Test::RecordProperty("angular_momentum_change_corrected_" + tag,

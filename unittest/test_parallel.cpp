@@ -66,7 +66,7 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
 
 // A run continued from a restart file, or by a second run command, matches
 // the same run done at once (the restart file carries the last step's
-// forces, XSPH velocities and vest, which a setup would not reproduce).
+// forces and vest, which a setup would not reproduce).
 TEST(Restart, ContinuesAsIfNotStopped)
 {
     // one file per rank count: ctest runs this test on 1 and on 2 ranks at once

@@ -203,8 +203,16 @@ void FixSPHGranIntegrate::initial_integrate(int /*vflag*/)
     for (int d = 0; d < 2; d++) {
       v[i][d] += dtfm * f[i][d];
       vest[i][d] = v[i][d] + dtfm * f[i][d];
-      x[i][d] += dtv * (v[i][d] + last[i][XSPH_X + d]);
     }
+  }
+  // XSPH from the velocities the drift uses, so that the drift keeps the
+  // angular momentum
+  pair->compute_xsph_correction();
+  double **xsph = pair->xsph_correction;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    x[i][0] += dtv * (v[i][0] + xsph[i][0]);
+    x[i][1] += dtv * (v[i][1] + xsph[i][1]);
   }
   pair->advance_state_in_next_compute(dtv);
 }
@@ -236,12 +244,10 @@ void FixSPHGranIntegrate::final_integrate()
 
 void FixSPHGranIntegrate::keep_last_step()
 {
-  double **xsph = pair->xsph_correction, **f = atom->f;
+  double **f = atom->f;
   const double *desph = atom->desph;
   for (int i = 0; i < atom->nlocal; i++) {
     double *last = last_step[i];
-    last[XSPH_X] = xsph[i][0];
-    last[XSPH_Y] = xsph[i][1];
     last[FORCE_X] = f[i][0];
     last[FORCE_Y] = f[i][1];
     last[ENERGY_RATE] = desph[i];
@@ -401,7 +407,10 @@ void FixSPHGranIntegrate::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  for (int k = 0; k < NLAST; k++) last_step[nlocal][k] = extra[nlocal][m + 1 + k];
+  // files written before the drift computed its own XSPH velocity carry it
+  // first: the last NLAST values are this layout's
+  const int stored = static_cast<int>(extra[nlocal][m]) - 1;
+  for (int k = 0; k < NLAST; k++) last_step[nlocal][k] = extra[nlocal][m + 1 + stored - NLAST + k];
 }
 
 int FixSPHGranIntegrate::maxsize_restart()

@@ -30,7 +30,8 @@ FixStyle(sphgran/integrate,FixSPHGranIntegrate);
 namespace LAMMPS_NS {
 
 // Staggered leapfrog in kick-drift-kick form. v is kicked by half steps and
-// x drifts with the XSPH velocity (Eq. 26). The first-order fields rho and s
+// x drifts with the XSPH velocity (Eq. 26), which the pair style sums from
+// the kicked velocities the drift adds it to. The first-order fields rho and s
 // advance a full step inside the force evaluation, with rates from the
 // half-step velocity, as positions do; updating them with rates from
 // full-step estimates (as fix sph does) makes an elastic body gain energy.
@@ -40,8 +41,7 @@ namespace LAMMPS_NS {
 // A run continues as if it had not stopped (a second run command, or a
 // restart file): the setup's force evaluation sees the full-step velocity
 // and density, not the step's vest, half-step velocity and start-of-step
-// volumes, so the last step's vest, XSPH velocity, force and energy rate
-// are kept (per atom, and in restart files) and drive the first step,
+// volumes, so the last step's vest, force and energy rate are kept (per atom, and in restart files) and drive the first step,
 // unless the velocities changed since (a velocity or set command).
 class FixSPHGranIntegrate : public Fix {
  public:
@@ -79,8 +79,8 @@ class FixSPHGranIntegrate : public Fix {
   double stable_dt;        // h_min / (c_P + |v|)_max of the last check
   int warned;
   class PairSPHGranElastic *pair;
-  // per atom, of the last step: XSPH velocity, total force, energy rate
-  enum { XSPH_X, XSPH_Y, FORCE_X, FORCE_Y, ENERGY_RATE, NLAST };
+  // per atom, of the last step: total force, energy rate
+  enum { FORCE_X, FORCE_Y, ENERGY_RATE, NLAST };
   double **last_step;
   int carried;                 // vest and last_step are those of a last step
   double carried_signature;    // velocity_signature() at that step

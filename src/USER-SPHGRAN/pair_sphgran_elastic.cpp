@@ -43,7 +43,7 @@ using namespace LAMMPS_NS;
 using namespace SPHGRAN;
 
 namespace {
-// layout of the per-atom scratch arrays; pass 1 updates the first ten in
+// layout of the per-atom scratch arrays; pass 1 updates the first eight in
 // pairs of adjacent entries, so the order matters
 enum {
   GRAD_XX = 0,
@@ -54,8 +54,6 @@ enum {
   CORR_XY,
   CORR_YY,
   DRHO,
-  XSPH_X,
-  XSPH_Y,
   COLOUR,
   COLOUR_X,
   COLOUR_Y,
@@ -65,7 +63,7 @@ enum {
   NGRADIENT
 };
 static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == CORR_XX + 1 &&
-                  DRHO == CORR_YY + 1 && XSPH_Y == XSPH_X + 1 && ART_CORR_XY == ART_CORR_XX + 1,
+                  DRHO == CORR_YY + 1 && ART_CORR_XY == ART_CORR_XX + 1,
               "pass 1 updates these in pairs");
 
 // two doubles in one SSE register (the vector extension of GCC, Clang and
@@ -144,7 +142,10 @@ inline double artificial_stress_factor(double w, double inv_w_spacing, double ex
   }
   return pow(f, exponent);
 }
-enum { STAGE_GRADIENTS, STAGE_STRESS };
+// what the pair style's communications carry: pass 1's sums (reverse),
+// pass 2's inputs (forward), the drift's velocities (forward) and its XSPH
+// sums (reverse)
+enum { STAGE_GRADIENTS, STAGE_STRESS, STAGE_DRIFT_VELOCITY, STAGE_XSPH };
 constexpr int NFLAGS = 6;    // switches in restart files
 
 const char *const material_keys[] = {"rho0", "c", "S", "Gamma", "G", "E"};
@@ -553,7 +554,8 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    pass 1 over pairs of the same disk: continuity (Eq. 7), the velocity
-   gradient sums and their correction matrix, XSPH sums (Eq. 26), the
+   gradient sums and their correction matrix, the kernel values that the
+   drift's XSPH sums read (compute_xsph_correction), the
    artificial stress factors f_ij^n (Eq. 17) that pass 2 reads, and with
    ARTIFICIAL_CORRECTION (momentum corrected) the artificial stress's
    correction matrix Bf_i = sum_j m_j f_ij^n (x_j - x_i) (x) grad_i W_ij
@@ -572,7 +574,6 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
   const int newton_pair = force->newton_pair;
   const int nclear = newton_pair ? nlocal + atom->nghost : nlocal;
   const int ntp1 = atom->ntypes + 1;
-  const double xsph_scale = xsph_flag ? xsph_epsilon : 0.0;
   const double n_exponent = artificial_stress_exponent;
   const bool exponent_is_4 = n_exponent == 4.0;
 
@@ -605,8 +606,8 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
   double *w_out = pair_w.data(), *dw_out = pair_dw_over_r.data();
   double *fn_out = pair_stress_factor.data();
   double *stage_rsq = stage.r_squared.data(), *stage_inv_h = stage.inv_h.data();
-  double *stage_alpha = stage.alpha_d.data(), *stage_rho = stage.rho.data();
-  double *stage_xsph = stage.xsph_weight.data(), *stage_inv_ws = stage.inv_w_spacing.data();
+  double *stage_alpha = stage.alpha_d.data();
+  double *stage_inv_ws = stage.inv_w_spacing.data();
   int npairs = 0;
 
   for (int ii = 0; ii < inum; ii++) {
@@ -614,7 +615,7 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
     const int i = ilist[ii];
     const Particle &pi = particles[i];
     const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy;
-    const double mi = pi.mass, rhoi = pi.rho, vol_i = pi.volume;
+    const double mi = pi.mass, vol_i = pi.volume;
     const int itype = pi.type;
     const tagint moli = pi.molecule;
     const int *jlist = firstneigh[i];
@@ -635,32 +636,29 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
       stage_rsq[n] = rsq;
       stage_inv_h[n] = kernels[pair_index].inv_h;
       stage_alpha[n] = kernels[pair_index].alpha_d;
-      stage_rho[n] = pj.rho;
       stage_inv_ws[n] = inv_w_spacing[pair_index];
       n++;
     }
     double *w_i = w_out + npairs, *dw_i = dw_out + npairs, *fn_i = fn_out + npairs;
     const int *j_i = j_out + npairs;
     evaluate_pairs(n, stage_rsq, stage_inv_h, stage_alpha, w_i, dw_i);
-    // XSPH weight with the mean density of the pair (Eq. 26)
-    for (int p = 0; p < n; p++) stage_xsph[p] = 2.0 * xsph_scale * w_i[p] / (rhoi + stage_rho[p]);
     if (artificial_stress_flag)
       for (int p = 0; p < n; p++)
         fn_i[p] = artificial_stress_factor(w_i[p], stage_inv_ws[p], n_exponent, exponent_is_4);
 
     // i's sums stay in registers (the j updates below could alias them in
     // memory), two at a time: (v_j - v_i)_x grad W, (v_j - v_i)_y grad W,
-    // (x_j - x_i)_x grad W, ((x_j - x_i)_y grad_y W, v_ij . grad W), XSPH
+    // (x_j - x_i)_x grad W, ((x_j - x_i)_y grad_y W, v_ij . grad W)
     const double2 position_i = {xi, yi}, velocity_i = {vxi, vyi};
     const double2 volume_mass_i = {vol_i, mi};
     double2 grad_x_i = {0.0, 0.0}, grad_y_i = grad_x_i, corr_x_i = grad_x_i;
-    double2 corr_yy_drho_i = grad_x_i, xsph_i = grad_x_i;
+    double2 corr_yy_drho_i = grad_x_i;
     double2 art_corr_x_i = grad_x_i;    // Bf_i: (xx, xy), and yy
     double art_corr_yy_i = 0.0;
     for (int p = 0; p < n; p++) {
       const int j = j_i[p];
       const Particle &pj = particles[j];
-      const double dw_over_r = dw_i[p], xsph_w = stage_xsph[p];
+      const double dw_over_r = dw_i[p];
       const double2 d = position_i - load2(&pj.x);
       const double2 dv = velocity_i - load2(&pj.vx);
       const double2 volume_mass_j = load2(&pj.volume);
@@ -675,7 +673,6 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
       grad_y_i += volume_mass_j[0] * grad_y;
       corr_x_i += volume_mass_j[0] * corr_x;
       corr_yy_drho_i += volume_mass_j * corr_yy_drho;
-      xsph_i -= (volume_mass_j[1] * xsph_w) * dv;
       // (x_j - x_i) (x) grad_i W = -(dW/dr / r) d (x) d, the same seen from j
       const double art_c = ARTIFICIAL_CORRECTION ? -fn_i[p] * dw_over_r : 0.0;
       if (ARTIFICIAL_CORRECTION) {
@@ -689,7 +686,6 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
         add2(sj + GRAD_YX, vol_i * grad_y);
         add2(sj + CORR_XX, vol_i * corr_x);
         add2(sj + CORR_YY, volume_mass_i * corr_yy_drho);
-        add2(sj + XSPH_X, (mi * xsph_w) * dv);
         if (ARTIFICIAL_CORRECTION) {
           add2(sj + ART_CORR_XX, (mi * art_c * d[0]) * d);
           sj[ART_CORR_YY] += mi * art_c * d[1] * d[1];
@@ -701,7 +697,6 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
     add2(sums_i + GRAD_YX, grad_y_i);
     add2(sums_i + CORR_XX, corr_x_i);
     add2(sums_i + CORR_YY, corr_yy_drho_i);
-    add2(sums_i + XSPH_X, xsph_i);
     if (ARTIFICIAL_CORRECTION) {
       add2(sums_i + ART_CORR_XX, art_corr_x_i);
       sums_i[ART_CORR_YY] += art_corr_yy_i;
@@ -715,8 +710,8 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
 void PairSPHGranElastic::PairStage::resize(int n)
 {
   if ((int) r_squared.size() >= n) return;
-  for (auto *column : {&r_squared, &inv_h, &alpha_d, &rho, &xsph_weight, &inv_w_spacing, &v_dot_x,
-                       &h, &mean_sound_speed, &mean_density, &viscosity})
+  for (auto *column : {&r_squared, &inv_h, &alpha_d, &inv_w_spacing, &v_dot_x, &h,
+                       &mean_sound_speed, &mean_density, &viscosity})
     column->resize(n);
 }
 
@@ -755,6 +750,53 @@ void PairSPHGranElastic::compute_colour()
     si[COLOUR] += value;
     si[COLOUR_X] += gradient_x;
     si[COLOUR_Y] += gradient_y;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   XSPH (Eq. 26) for the drift of fix sphgran/integrate, from the velocities
+   the drift adds it to (owned atoms kicked, ghosts communicated) and the
+   pairs and kernel values of the last evaluation (the positions have not
+   moved since), with the densities that evaluation ended with:
+     dv_i = epsilon sum_j m_j 2 W_ij / (rho_i + rho_j) (v_j - v_i).
+   The weights are symmetric and both sides see the same velocities, so
+   sum_i m_i dv_i = 0 and sum_i m_i dv_i x v_i = 0 pair by pair: the drift
+   keeps both momenta exact (taken from the velocities of the last
+   evaluation, it turned a spinning disk's angular momentum by 2e-6 in
+   10,000 steps).
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute_xsph_correction()
+{
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nclear = newton_pair ? nlocal + atom->nghost : nlocal;
+  if (nclear) memset(&xsph_correction[0][0], 0, sizeof(double) * 2 * nclear);
+  if (!xsph_flag) return;
+
+  comm_stage = STAGE_DRIFT_VELOCITY;
+  comm->forward_comm(this);
+  double **v = atom->v;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double rho_i = stress_terms[NSTRESS * i + DENSITY], mi = particles[i].mass;
+    const double2 velocity_i = load2(v[i]);
+    double2 sum_i = {0.0, 0.0};
+    for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
+      const int j = pair_j[p];
+      const double weight =
+          2.0 * xsph_epsilon * pair_w[p] / (rho_i + stress_terms[NSTRESS * j + DENSITY]);
+      const double2 dv = load2(v[j]) - velocity_i;
+      sum_i += (particles[j].mass * weight) * dv;
+      if (newton_pair || j < nlocal) add2(xsph_correction[j], -(mi * weight) * dv);
+    }
+    add2(xsph_correction[i], sum_i);
+  }
+  if (newton_pair) {
+    comm_stage = STAGE_XSPH;
+    comm->reverse_comm(this);
   }
 }
 
@@ -835,8 +877,6 @@ void PairSPHGranElastic::update_particles()
       deviatoric << s[AtomVecSPHGran::XX], s[AtomVecSPHGran::XY], s[AtomVecSPHGran::XY],
           s[AtomVecSPHGran::YY];
     }
-    xsph_correction[i][0] = si[XSPH_X];
-    xsph_correction[i][1] = si[XSPH_Y];
 
     const MieGrueneisen &state = eos[type[i]];
     double pressure, sound2;
@@ -1070,42 +1110,61 @@ SurfaceMaterial PairSPHGranElastic::surface_material(int a, int b, double t) con
 
 /* ---------------------------------------------------------------------- */
 
+// the per-atom record that the current communication stage carries
+PairSPHGranElastic::CommRecord PairSPHGranElastic::comm_record() const
+{
+  switch (comm_stage) {
+    case STAGE_GRADIENTS:
+      return {gradient_sums, NGRADIENT, NGRADIENT};
+    case STAGE_STRESS:
+      return {stress_terms, NSTRESS, NSTRESS};
+    case STAGE_DRIFT_VELOCITY:
+      return {atom->v ? &atom->v[0][0] : nullptr, 3, 2};
+    default:
+      return {xsph_correction ? &xsph_correction[0][0] : nullptr, 2, 2};
+  }
+}
+
 int PairSPHGranElastic::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
                                           int * /*pbc*/)
 {
+  const CommRecord record = comm_record();
   int m = 0;
   for (int k = 0; k < n; k++) {
-    const double *t = stress_terms + NSTRESS * list_[k];
-    for (int c = 0; c < NSTRESS; c++) buf[m++] = t[c];
+    const double *t = record.base + (bigint) record.stride * list_[k];
+    for (int c = 0; c < record.length; c++) buf[m++] = t[c];
   }
   return m;
 }
 
 void PairSPHGranElastic::unpack_forward_comm(int n, int first, double *buf)
 {
+  const CommRecord record = comm_record();
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    double *t = stress_terms + NSTRESS * i;
-    for (int c = 0; c < NSTRESS; c++) t[c] = buf[m++];
+    double *t = record.base + (bigint) record.stride * i;
+    for (int c = 0; c < record.length; c++) t[c] = buf[m++];
   }
 }
 
 int PairSPHGranElastic::pack_reverse_comm(int n, int first, double *buf)
 {
+  const CommRecord record = comm_record();
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    const double *s = gradient_sums + NGRADIENT * i;
-    for (int c = 0; c < NGRADIENT; c++) buf[m++] = s[c];
+    const double *s = record.base + (bigint) record.stride * i;
+    for (int c = 0; c < record.length; c++) buf[m++] = s[c];
   }
   return m;
 }
 
 void PairSPHGranElastic::unpack_reverse_comm(int n, int *list_, double *buf)
 {
+  const CommRecord record = comm_record();
   int m = 0;
   for (int k = 0; k < n; k++) {
-    double *s = gradient_sums + NGRADIENT * list_[k];
-    for (int c = 0; c < NGRADIENT; c++) s[c] += buf[m++];
+    double *s = record.base + (bigint) record.stride * list_[k];
+    for (int c = 0; c < record.length; c++) s[c] += buf[m++];
   }
 }
 

@@ -64,9 +64,12 @@ class PairSPHGranElastic : public Pair {
   double memory_usage() override;
 
   // For fix sphgran/integrate: per local atom, the XSPH velocity correction
-  // of Eq. 26 (x, y) that moves positions, and the largest signal speed of
+  // of Eq. 26 (x, y) that moves positions, from compute_xsph_correction(),
+  // which the integrator calls between its kick and its drift (it
+  // communicates the ghosts' velocities); and the largest signal speed of
   // the last evaluation on this rank.
   double **xsph_correction;
+  void compute_xsph_correction();
   double max_signal_speed;
   double min_smoothing_length() const;
   // rho and s of every owned atom advance by dt in the next compute(), from
@@ -148,6 +151,11 @@ class PairSPHGranElastic : public Pair {
   } stage;
 
   int comm_stage;
+  struct CommRecord {
+    double *base;
+    int stride, length;
+  };
+  CommRecord comm_record() const;
   double state_dt;
   int colour_flag;
   Colour *colour;
