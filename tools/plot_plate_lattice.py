@@ -25,7 +25,7 @@ def main(argv=None):
     args = parser.parse_args(argv)
     fig, axes = plt.subplots(len(args.dumps), 1, figsize=(10, 2.6 * len(args.dumps)), squeeze=False)
     for ax, item in zip(axes[:, 0], args.dumps):
-        label, path = item.split("=", 1)
+        label, path = item.rsplit("=", 1)  # a label may hold "="
         rows = np.loadtxt(path, skiprows=9)
         x, y = rows[:, 1], rows[:, 2]
         near = x < args.xmax

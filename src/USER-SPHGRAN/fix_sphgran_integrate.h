@@ -41,7 +41,8 @@ namespace LAMMPS_NS {
 // A run continues as if it had not stopped (a second run command, or a
 // restart file): the setup's force evaluation sees the full-step velocity
 // and density, not the step's vest, half-step velocity and start-of-step
-// volumes, so the last step's vest, force and energy rate are kept (per atom, and in restart files) and drive the first step,
+// volumes, so the last step's vest, force and energy rate are kept (per
+// atom, and in restart files) and drive the first step,
 // unless the velocities changed since (a velocity or set command).
 class FixSPHGranIntegrate : public Fix {
  public:

@@ -777,6 +777,8 @@ void PairSPHGranElastic::compute_xsph_correction()
   comm_stage = STAGE_DRIFT_VELOCITY;
   comm->forward_comm(this);
   double **v = atom->v;
+  // a local copy: the stores below could alias the member
+  const double two_epsilon = 2.0 * xsph_epsilon;
   const int inum = list->inum;
   const int *ilist = list->ilist;
   for (int ii = 0; ii < inum; ii++) {
@@ -786,8 +788,7 @@ void PairSPHGranElastic::compute_xsph_correction()
     double2 sum_i = {0.0, 0.0};
     for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
       const int j = pair_j[p];
-      const double weight =
-          2.0 * xsph_epsilon * pair_w[p] / (rho_i + stress_terms[NSTRESS * j + DENSITY]);
+      const double weight = two_epsilon * pair_w[p] / (rho_i + stress_terms[NSTRESS * j + DENSITY]);
       const double2 dv = load2(v[j]) - velocity_i;
       sum_i += (particles[j].mass * weight) * dv;
       if (newton_pair || j < nlocal) add2(xsph_correction[j], -(mi * weight) * dv);
