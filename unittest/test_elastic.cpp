@@ -79,19 +79,33 @@ TEST(ElasticDisk, RigidTranslationAndRotationStayUnstressed)
     ::testing::Test::RecordProperty("max_deviatoric_stress_Pa", as_text(s_max));
 }
 
+namespace {
+
+// the largest deviatoric stress component of a free 61-particle disk set
+// spinning as a rigid body at `rim_speed`, after `steps` steps of 1e-7 s,
+// in units of the centripetal stress rho0 (rim_speed)^2
+double spun_disk_stress(const std::string &pair_options, double rim_speed, int steps)
+{
+    Lammps lmp;
+    lmp.cmds(disk_scene(61, pair_options));
+    const double omega = rim_speed / RADIUS;
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "variable vx atom -" + std::to_string(omega) + "*y",
+              "variable vy atom " + std::to_string(omega) + "*x", "velocity all set v_vx v_vy NULL",
+              "run " + std::to_string(steps)});
+    const double s_max =
+        std::max({max_abs(lmp.gather(Lammps::SXX)), max_abs(lmp.gather(Lammps::SYY)),
+                  max_abs(lmp.gather(Lammps::SXY))});
+    return s_max / (RHO0 * rim_speed * rim_speed);
+}
+
+} // namespace
+
 // Without the gradient correction the surface particles of a spinning disk
 // see a spurious shear rate: this is why 'gradient corrected' is the default.
 TEST(ElasticDisk, PlainGradientStressesASpinningDisk)
 {
-    Lammps lmp;
-    lmp.cmds(disk_scene(61, "gradient plain"));
-    const double rim_speed = 0.5, omega = rim_speed / RADIUS;
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-              "fix int all sphgran/integrate", "variable vx atom -" + std::to_string(omega) + "*y",
-              "variable vy atom " + std::to_string(omega) + "*x", "velocity all set v_vx v_vy NULL",
-              "run 400"});
-    const double centripetal = RHO0 * rim_speed * rim_speed;
-    EXPECT_GT(max_abs(lmp.gather(Lammps::SXY)), 100.0 * centripetal);
+    EXPECT_GT(spun_disk_stress("gradient plain", 0.5, 400), 100.0);
 }
 
 namespace {
@@ -207,6 +221,31 @@ TEST(ElasticDisk, CorrectedMomentumConservesEnergyOverThirtyPeriods)
                                     as_text(with_as));
     ::testing::Test::RecordProperty("energy_deviation_30_periods_paper_artificial_stress",
                                     as_text(paper));
+}
+
+// lagrangian total (kernels, pairs and volumes of the reference
+// configuration; P = J sigma F^-T): a disk turned through a third of a
+// radian as a rigid body stays unstressed (F is then the rotation, which
+// the corrected reference gradient reproduces exactly); a strained,
+// spinning disk keeps its angular momentum to round-off over 10,000 steps
+// (the couple of P B0^-1 is J (sigma - sigma^T) = 0);
+// and the vibrating disk's energy stays within 0.5% over 30 periods, as
+// with the updated form.
+TEST(TotalLagrangian, RotatesUnstressedAndConservesMomentaAndEnergy)
+{
+    const double rotated = spun_disk_stress("lagrangian total", 2.0, 5000); // 0.33 rad
+    EXPECT_LT(rotated, 10.0);
+    ::testing::Test::RecordProperty("rotated_max_deviatoric_over_centripetal", as_text(rotated));
+    for (int particles : {61, 127}) {
+        const double change =
+            spinning_disk_angular_momentum_change(particles, "lagrangian total", 10000);
+        EXPECT_LT(std::fabs(change), 1e-8) << particles;
+        ::testing::Test::RecordProperty(
+            "angular_momentum_change_total_" + std::to_string(particles), as_text(change));
+    }
+    const double energy = vibrating_disk_energy_deviation("viscosity off lagrangian total", 30);
+    EXPECT_LT(energy, 0.005);
+    ::testing::Test::RecordProperty("energy_deviation_30_periods_total", as_text(energy));
 }
 
 // A standing compressive wave in a body periodic in x and y (uniaxial strain)

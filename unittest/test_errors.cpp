@@ -53,6 +53,14 @@ TEST(BadInput, PairStyleKeywords)
     expect_error(setup, "pair_style sphgran/elastic artificial_stress_work", "needs yes or no");
     expect_error(setup, "pair_style sphgran/elastic artificial_stress_work maybe",
                  "Expected boolean");
+    expect_error(setup, "pair_style sphgran/elastic lagrangian eulerian",
+                 "lagrangian must be 'updated' or 'total'");
+    expect_error(setup, "pair_style sphgran/elastic lagrangian total artificial_stress 0.3 4",
+                 "lagrangian total takes no artificial stress");
+    expect_error(setup, "pair_style sphgran/elastic lagrangian total momentum paper",
+                 "lagrangian total is a corrected form");
+    expect_error(setup, "pair_style sphgran/elastic lagrangian total xsph 0.5",
+                 "lagrangian total takes no XSPH");
 }
 
 TEST(BadInput, PairCoeff)
@@ -103,6 +111,17 @@ TEST(BadInput, ParticlesWithoutADisk)
     scene.push_back("set atom 5 mol 0");
     scene.push_back("fix int all sphgran/integrate");
     expect_error(scene, "run 0", "1 particles have no molecule ID");
+}
+
+// lagrangian total needs every pair of a disk's reference configuration in
+// the neighbor list: a particle moved out of its disk (here between two
+// runs) is an error, not a disk that silently lost its bonds
+TEST(BadInput, TotalLagrangianPairsLeftTheNeighborList)
+{
+    auto scene = disk_scene(61, "lagrangian total");
+    scene.insert(scene.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                               "fix int all sphgran/integrate", "run 0", "set atom 1 x 0.015"});
+    expect_error(scene, "run 0", "reference pairs of the disks are no longer in the neighbor list");
 }
 
 TEST(BadInput, TimeStepAboveTheStableLimit)

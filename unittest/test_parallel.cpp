@@ -13,9 +13,9 @@ namespace {
 
 // three vibrating, spinning disks; the middle one straddles x = 0, the
 // boundary between the two ranks' subdomains
-std::vector<std::string> three_disks()
+std::vector<std::string> three_disks(const std::string &pair_options = "")
 {
-    auto scene = disk_scene(61, "");
+    auto scene = disk_scene(61, pair_options);
     scene.insert(scene.end(),
                  {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
                   "create_atoms 0 single -0.01 0.004 0 mol disk 2 rotate 0 0 0 1",
@@ -41,33 +41,41 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
     MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
     if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
 
-    State serial(9);
-    if (me == 0) {
-        Lammps lmp(MPI_COMM_SELF);
-        lmp.cmds(three_disks());
-        lmp.cmd("run 100");
-        serial = state_of(lmp);
-    }
-    broadcast(serial, 0);
+    // the updated form (the default) and lagrangian total, whose reference
+    // positions and volumes reach the ghosts through fix STORE/ATOM
+    for (const std::string options : {"", "lagrangian total"}) {
+        State serial(9);
+        if (me == 0) {
+            Lammps lmp(MPI_COMM_SELF);
+            lmp.cmds(three_disks(options));
+            lmp.cmd("run 100");
+            serial = state_of(lmp);
+        }
+        broadcast(serial, 0);
 
-    Lammps lmp(MPI_COMM_WORLD);
-    auto scene = three_disks();
-    scene.insert(scene.begin() + 4, "processors 2 1 1");
-    lmp.cmds(scene);
-    lmp.cmd("run 100");
-    // both ranks own particles of the middle disk
-    int owned = lmp.lmp->atom->nlocal, least;
-    MPI_Allreduce(&owned, &least, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-    EXPECT_GT(least, 61);
-    const double diff = relative_difference(serial, state_of(lmp));
-    EXPECT_LT(diff, 1e-10);
-    ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference", as_text(diff));
+        Lammps lmp(MPI_COMM_WORLD);
+        auto scene = three_disks(options);
+        scene.insert(scene.begin() + 4, "processors 2 1 1");
+        lmp.cmds(scene);
+        lmp.cmd("run 100");
+        // both ranks own particles of the middle disk
+        int owned = lmp.lmp->atom->nlocal, least;
+        MPI_Allreduce(&owned, &least, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+        EXPECT_GT(least, 61);
+        const double diff = relative_difference(serial, state_of(lmp));
+        EXPECT_LT(diff, 1e-10) << options;
+        ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference" +
+                                            std::string(options.empty() ? "" : "_total"),
+                                        as_text(diff));
+    }
 }
 
 // A run continued from a restart file, or by a second run command, matches
 // the same run done at once (the restart file carries the last step's
 // forces and vest, which a setup would not reproduce).
-TEST(Restart, ContinuesAsIfNotStopped)
+namespace {
+
+void expect_restart_continues_with(const std::string &pair_options)
 {
     // one file per rank count: ctest runs this test on 1 and on 2 ranks at once
     int nprocs;
@@ -76,13 +84,13 @@ TEST(Restart, ContinuesAsIfNotStopped)
     State at_once, in_two_runs, restarted;
     {
         Lammps lmp;
-        lmp.cmds(three_disks());
+        lmp.cmds(three_disks(pair_options));
         lmp.cmds({"restart 50 " + file, "run 100"});
         at_once = state_of(lmp);
     }
     {
         Lammps lmp;
-        lmp.cmds(three_disks());
+        lmp.cmds(three_disks(pair_options));
         lmp.cmds({"run 50", "run 50"});
         in_two_runs = state_of(lmp);
     }
@@ -101,6 +109,18 @@ TEST(Restart, ContinuesAsIfNotStopped)
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     if (me == 0)
         std::remove(("sphgran_restart_test." + std::to_string(nprocs) + ".100.bin").c_str());
+}
+
+} // namespace
+
+// lagrangian total as well: the reference positions and volumes travel in
+// the restart file (fix STORE/ATOM), and the pair style takes them back
+TEST(Restart, ContinuesAsIfNotStopped)
+{
+    for (const std::string options : {"", "lagrangian total"}) {
+        SCOPED_TRACE(options);
+        expect_restart_continues_with(options);
+    }
 }
 
 // A run after the velocities were set anew starts from them: its setup's

@@ -24,6 +24,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_store_atom.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -60,11 +61,19 @@ enum {
   ART_CORR_XX,    // the artificial stress's correction matrix (momentum corrected)
   ART_CORR_XY,
   ART_CORR_YY,
+  DEF_XX,    // lagrangian total: sum V0_j (u_j - u_i) (x) grad_0 W_ij, u = x - X, row by row
+  DEF_XY,
+  DEF_YX,
+  DEF_YY,
   NGRADIENT
 };
 static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == CORR_XX + 1 &&
-                  DRHO == CORR_YY + 1 && ART_CORR_XY == ART_CORR_XX + 1,
+                  DRHO == CORR_YY + 1 && ART_CORR_XY == ART_CORR_XX + 1 && DEF_XY == DEF_XX + 1 &&
+                  DEF_YY == DEF_YX + 1,
               "pass 1 updates these in pairs");
+// the columns of fix_reference's array
+enum { REF_X = 0, REF_Y, REF_VOLUME, REF_TAKEN, NREFERENCE };
+const char *const reference_fix_id = "SPHGRAN_REFERENCE";
 
 // two doubles in one SSE register (the vector extension of GCC, Clang and
 // Intel's icpx): pass 1 updates its sums two at a time; other compilers get
@@ -146,7 +155,7 @@ inline double artificial_stress_factor(double w, double inv_w_spacing, double ex
 // pass 2's inputs (forward), the drift's velocities (forward) and its XSPH
 // sums (reverse)
 enum { STAGE_GRADIENTS, STAGE_STRESS, STAGE_DRIFT_VELOCITY, STAGE_XSPH };
-constexpr int NFLAGS = 6;    // switches in restart files
+constexpr int NFLAGS = 7;    // switches in restart files
 
 const char *const material_keys[] = {"rho0", "c", "S", "Gamma", "G", "E"};
 constexpr int NMATERIAL = 6;
@@ -163,7 +172,8 @@ double *material_field(Material &m, int index)
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
     spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr),
-    colour(nullptr), comm_stage(STAGE_GRADIENTS), state_dt(0.0), colour_flag(0), ntypes_plus_one(0)
+    fix_reference(nullptr), reference_pairs(-1), reference_natoms(0), comm_stage(STAGE_GRADIENTS),
+    state_dt(0.0), colour_flag(0), colour(nullptr), ntypes_plus_one(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -181,6 +191,7 @@ PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
   corrected_gradient_flag = 1;
   corrected_momentum_flag = 1;
   artificial_stress_work_flag = 1;
+  total_lagrangian_flag = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -192,6 +203,7 @@ PairSPHGranElastic::~PairSPHGranElastic()
   memory->destroy(stress_terms);
   memory->sfree(particles);
   memory->sfree(colour);
+  if (fix_reference && modify->nfix) modify->delete_fix(reference_fix_id);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -229,7 +241,7 @@ void PairSPHGranElastic::allocate()
 void PairSPHGranElastic::settings(int narg, char **arg)
 {
   int iarg = 0;
-  bool momentum_given = false;
+  bool momentum_given = false, artificial_stress_given = false, xsph_given = false;
   // a keyword followed by 'off' or by its numbers; returns the words used
   auto switchable = [&](const std::string &key, int &flag, std::initializer_list<double *> values) {
     const int nvalues = (int) values.size();
@@ -255,6 +267,7 @@ void PairSPHGranElastic::settings(int narg, char **arg)
     } else if (key == "artificial_stress") {
       iarg += switchable(key, artificial_stress_flag,
                          {&artificial_stress_epsilon, &artificial_stress_exponent});
+      artificial_stress_given = true;
       if (artificial_stress_flag &&
           (artificial_stress_epsilon <= 0.0 || artificial_stress_exponent <= 0.0))
         error->all(FLERR,
@@ -262,6 +275,7 @@ void PairSPHGranElastic::settings(int narg, char **arg)
                    "(use 'artificial_stress off' to switch it off)");
     } else if (key == "xsph") {
       iarg += switchable(key, xsph_flag, {&xsph_epsilon});
+      xsph_given = true;
       if (xsph_flag && (xsph_epsilon <= 0.0 || xsph_epsilon > 1.0))
         error->all(FLERR,
                    "Pair style sphgran/elastic: xsph epsilon must be in (0, 1] "
@@ -284,12 +298,41 @@ void PairSPHGranElastic::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sphgran/elastic: artificial_stress_work needs yes or no");
       artificial_stress_work_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (key == "lagrangian") {
+      if (iarg + 1 >= narg || (strcmp(arg[iarg + 1], "updated") && strcmp(arg[iarg + 1], "total")))
+        error->all(FLERR, "Pair style sphgran/elastic: lagrangian must be 'updated' or 'total'");
+      total_lagrangian_flag = strcmp(arg[iarg + 1], "total") == 0;
+      iarg += 2;
     } else {
       error->all(FLERR,
                  "Unknown pair style sphgran/elastic keyword: {} (expected viscosity, "
-                 "artificial_stress, xsph, gradient, momentum or artificial_stress_work)",
+                 "artificial_stress, xsph, gradient, momentum, artificial_stress_work or "
+                 "lagrangian)",
                  key);
     }
+  }
+  // the total form has no tensile instability to hold back: no artificial
+  // stress unless asked for, and then it is an error; nor XSPH, which moves
+  // particles off their velocities: the total form reads that as strain
+  // (a spinning disk's rim lags and shears, unlike in the updated form,
+  // whose strain comes from the velocities alone)
+  if (total_lagrangian_flag) {
+    if (xsph_given && xsph_flag)
+      error->all(FLERR,
+                 "Pair style sphgran/elastic: lagrangian total takes no XSPH (it moves particles "
+                 "off their velocities, which the total form reads as strain): use 'xsph off' "
+                 "or 'lagrangian updated'");
+    xsph_flag = 0;
+    if (artificial_stress_given && artificial_stress_flag)
+      error->all(FLERR,
+                 "Pair style sphgran/elastic: lagrangian total takes no artificial stress (its "
+                 "kernels do not change, so there is no tensile instability to hold back): "
+                 "use 'artificial_stress off' or 'lagrangian updated'");
+    artificial_stress_flag = 0;
+    if (!corrected_momentum_flag || !corrected_gradient_flag)
+      error->all(FLERR,
+                 "Pair style sphgran/elastic: lagrangian total is a corrected form: it takes "
+                 "neither 'momentum paper' nor 'gradient plain'");
   }
   // the corrected form's angular momentum is exact through B, which only
   // the corrected gradient computes: the plain gradient goes with the
@@ -456,7 +499,59 @@ void PairSPHGranElastic::init_style()
   // pass 1 takes the half-step velocities of ghosts
   comm->ghost_velocity = 1;
   set_reference_density();
+  if (total_lagrangian_flag) capture_reference();
   neighbor->add_request(this);
+}
+
+/* ----------------------------------------------------------------------
+   lagrangian total: a particle's reference configuration is where it is,
+   unwrapped, with volume m / rho, at the start of the first run that
+   includes it; restart files carry it (the internal fix STORE/ATOM)
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::capture_reference()
+{
+  fix_reference = dynamic_cast<FixStoreAtom *>(modify->get_fix_by_id(reference_fix_id));
+  if (!fix_reference)
+    fix_reference = dynamic_cast<FixStoreAtom *>(modify->add_fix(
+        fmt::format("{} all STORE/ATOM {} 0 1 1", reference_fix_id, (int) NREFERENCE)));
+  fix_reference->restart_reset = 0;
+  double **reference = fix_reference->astore;
+  bigint taken = 0, all_taken = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (reference[i][REF_TAKEN] != 0.0) continue;
+    taken++;
+    double unwrapped[3];
+    domain->unmap(atom->x[i], atom->image[i], unwrapped);
+    reference[i][REF_X] = unwrapped[0];
+    reference[i][REF_Y] = unwrapped[1];
+    reference[i][REF_VOLUME] = atom->rmass[i] / atom->rho[i];
+    reference[i][REF_TAKEN] = 1.0;
+  }
+  // the first build counts the pairs of the reference, again when atoms came
+  // or went (atoms moved between runs keep the count, and are checked)
+  MPI_Allreduce(&taken, &all_taken, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all_taken || atom->natoms != reference_natoms) reference_pairs = -1;
+  reference_natoms = atom->natoms;
+}
+
+/* ----------------------------------------------------------------------
+   lagrangian total: every pair of the reference must stay in the neighbor
+   list, which is built from the current positions; lists only change at
+   a build, so the count is checked there
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::check_reference_pairs(bigint found)
+{
+  bigint all_found = 0;
+  MPI_Allreduce(&found, &all_found, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (reference_pairs < 0) reference_pairs = all_found;
+  if (all_found != reference_pairs)
+    error->all(FLERR,
+               "Pair style sphgran/elastic lagrangian total: {} of the {} reference pairs of the "
+               "disks are no longer in the neighbor list (a disk was stretched by more than the "
+               "neighbor skin): raise the skin with the neighbor command",
+               reference_pairs - all_found, reference_pairs);
 }
 
 /* ----------------------------------------------------------------------
@@ -536,10 +631,12 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   grow_scratch();
 
-  if (corrected_momentum_flag && artificial_stress_flag)
-    compute_gradients<true>();
+  if (total_lagrangian_flag)
+    compute_gradients<false, true>();
+  else if (corrected_momentum_flag && artificial_stress_flag)
+    compute_gradients<true, false>();
   else
-    compute_gradients<false>();
+    compute_gradients<false, false>();
   if (force->newton_pair) {
     comm_stage = STAGE_GRADIENTS;
     comm->reverse_comm(this);
@@ -559,10 +656,13 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
    artificial stress factors f_ij^n (Eq. 17) that pass 2 reads, and with
    ARTIFICIAL_CORRECTION (momentum corrected) the artificial stress's
    correction matrix Bf_i = sum_j m_j f_ij^n (x_j - x_i) (x) grad_i W_ij
-   that makes it couple-free (see compute_pair_forces)
+   that makes it couple-free (see compute_pair_forces).
+   TOTAL (lagrangian total): the pairs, kernels and volumes are those of the
+   reference configuration X: the sums are Fdot and F - I, each times
+   B0 = sum_j V0_j (X_j - X_i) (x) grad_0 W_ij
 ------------------------------------------------------------------------- */
 
-template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients()
+template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void PairSPHGranElastic::compute_gradients()
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -576,6 +676,8 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
   const int ntp1 = atom->ntypes + 1;
   const double n_exponent = artificial_stress_exponent;
   const bool exponent_is_4 = n_exponent == 4.0;
+  double **reference = TOTAL ? fix_reference->astore : nullptr;
+  bigint reference_pairs_twice = 0;    // a pair with a ghost counts once per rank without newton
 
   memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
   const int nall = nlocal + atom->nghost;
@@ -615,7 +717,9 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
     const int i = ilist[ii];
     const Particle &pi = particles[i];
     const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy;
-    const double mi = pi.mass, vol_i = pi.volume;
+    const double mi = pi.mass, vol_i = TOTAL ? reference[i][REF_VOLUME] : pi.volume;
+    // the kernel's geometry: the current positions, or the reference ones
+    const double kxi = TOTAL ? reference[i][REF_X] : xi, kyi = TOTAL ? reference[i][REF_Y] : yi;
     const int itype = pi.type;
     const tagint moli = pi.molecule;
     const int *jlist = firstneigh[i];
@@ -628,9 +732,11 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
       const Particle &pj = particles[j];
       if (pj.molecule != moli) continue;
       const int jtype = pj.type;
-      const double dx = xi - pj.x, dy = yi - pj.y;
+      const double dx = kxi - (TOTAL ? reference[j][REF_X] : pj.x);
+      const double dy = kyi - (TOTAL ? reference[j][REF_Y] : pj.y);
       const double rsq = dx * dx + dy * dy;
       if (rsq >= cutsq[itype][jtype]) continue;
+      if (TOTAL) reference_pairs_twice += (j < nlocal || newton_pair) ? 2 : 1;
       const int pair_index = itype * ntp1 + jtype;
       j_out[npairs + n] = j;
       stage_rsq[n] = rsq;
@@ -650,29 +756,43 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
     // memory), two at a time: (v_j - v_i)_x grad W, (v_j - v_i)_y grad W,
     // (x_j - x_i)_x grad W, ((x_j - x_i)_y grad_y W, v_ij . grad W)
     const double2 position_i = {xi, yi}, velocity_i = {vxi, vyi};
+    const double2 kernel_position_i = {kxi, kyi};
     const double2 volume_mass_i = {vol_i, mi};
     double2 grad_x_i = {0.0, 0.0}, grad_y_i = grad_x_i, corr_x_i = grad_x_i;
     double2 corr_yy_drho_i = grad_x_i;
     double2 art_corr_x_i = grad_x_i;    // Bf_i: (xx, xy), and yy
     double art_corr_yy_i = 0.0;
+    double2 def_x_i = grad_x_i, def_y_i = grad_x_i;    // F's sums (TOTAL)
     for (int p = 0; p < n; p++) {
       const int j = j_i[p];
       const Particle &pj = particles[j];
       const double dw_over_r = dw_i[p];
       const double2 d = position_i - load2(&pj.x);
       const double2 dv = velocity_i - load2(&pj.vx);
-      const double2 volume_mass_j = load2(&pj.volume);
-      const double2 g = dw_over_r * d;    // grad_i W_ij
+      // the kernel's separation, and V_j (V0_j) and m_j
+      const double2 dk = TOTAL ? kernel_position_i - load2(reference[j]) : d;
+      const double2 volume_mass_j = TOTAL ? double2{reference[j][REF_VOLUME], pj.mass}
+                                          : load2(&pj.volume);
+      const double2 g = dw_over_r * dk;    // grad_i W_ij
       const double v_dot_grad = dv[0] * g[0] + dv[1] * g[1];
 
       // (v_j - v_i) (x) grad_i W and (x_j - x_i) (x) grad_i W, the same for both sides
-      const double2 grad_x = -dv[0] * g, grad_y = -dv[1] * g, corr_x = -d[0] * g;
-      const double2 corr_yy_drho = {-d[1] * g[1], v_dot_grad};
+      const double2 grad_x = -dv[0] * g, grad_y = -dv[1] * g, corr_x = -dk[0] * g;
+      const double2 corr_yy_drho = {-dk[1] * g[1], v_dot_grad};
 
       grad_x_i += volume_mass_j[0] * grad_x;
       grad_y_i += volume_mass_j[0] * grad_y;
       corr_x_i += volume_mass_j[0] * corr_x;
       corr_yy_drho_i += volume_mass_j * corr_yy_drho;
+      // F - I from the displacements u = x - X, (u_j - u_i) (x) grad_0 W: its
+      // terms are as small as the strain, so the order of the sums (which a
+      // sort or a rank count changes) perturbs J far less than sums of O(1)
+      const double2 du = d - dk;
+      const double2 def_x = -du[0] * g, def_y = -du[1] * g;
+      if (TOTAL) {
+        def_x_i += volume_mass_j[0] * def_x;
+        def_y_i += volume_mass_j[0] * def_y;
+      }
       // (x_j - x_i) (x) grad_i W = -(dW/dr / r) d (x) d, the same seen from j
       const double art_c = ARTIFICIAL_CORRECTION ? -fn_i[p] * dw_over_r : 0.0;
       if (ARTIFICIAL_CORRECTION) {
@@ -690,6 +810,10 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
           add2(sj + ART_CORR_XX, (mi * art_c * d[0]) * d);
           sj[ART_CORR_YY] += mi * art_c * d[1] * d[1];
         }
+        if (TOTAL) {
+          add2(sj + DEF_XX, vol_i * def_x);
+          add2(sj + DEF_YX, vol_i * def_y);
+        }
       }
     }
     double *sums_i = gradient_sums + NGRADIENT * i;
@@ -701,9 +825,14 @@ template <bool ARTIFICIAL_CORRECTION> void PairSPHGranElastic::compute_gradients
       add2(sums_i + ART_CORR_XX, art_corr_x_i);
       sums_i[ART_CORR_YY] += art_corr_yy_i;
     }
+    if (TOTAL) {
+      add2(sums_i + DEF_XX, def_x_i);
+      add2(sums_i + DEF_YX, def_y_i);
+    }
     npairs += n;
   }
   first_pair[inum] = npairs;
+  if (TOTAL && neighbor->ago == 0) check_reference_pairs(reference_pairs_twice / 2);
   if (colour_flag) compute_colour();
 }
 
@@ -816,6 +945,7 @@ void PairSPHGranElastic::update_particles()
   const auto *avec = static_cast<AtomVecSPHGran *>(atom->avec);    // checked in init()
   double **stress = avec->stress_array();
   double **stress_rate = avec->stress_rate_array();
+  double **reference = total_lagrangian_flag ? fix_reference->astore : nullptr;
   double fastest_squared = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
@@ -836,6 +966,24 @@ void PairSPHGranElastic::update_particles()
       if (correction.determinant() > 1.0e-6) inverse_correction = correction.inverse();
       velocity_gradient = velocity_gradient * inverse_correction;
     }
+    // lagrangian total: the sums were Fdot and F (times B0); the density
+    // follows from J = det F, rho = m / (J V0)
+    Tensor2 deformation_gradient = Tensor2::Identity();
+    if (total_lagrangian_flag) {
+      Tensor2 displacement_sums;
+      displacement_sums << si[DEF_XX], si[DEF_XY], si[DEF_YX], si[DEF_YY];
+      deformation_gradient += displacement_sums * inverse_correction;
+      const double jacobian = deformation_gradient.determinant();
+      if (!(jacobian > 0.0))
+        error->one(FLERR,
+                   "Pair style sphgran/elastic lagrangian total: particle {} has turned inside "
+                   "out (det F = {}); reduce the time step or the loading",
+                   atom->tag[i], jacobian);
+      velocity_gradient =
+          midstep_velocity_gradient(deformation_gradient, velocity_gradient, state_dt);
+      const double current_density = atom->rmass[i] / (jacobian * reference[i][REF_VOLUME]);
+      si[DRHO] = state_dt > 0.0 ? (current_density - rho[i]) / state_dt : 0.0;
+    }
 
     double *s = stress[i];
     Tensor2 deviatoric;
@@ -846,7 +994,9 @@ void PairSPHGranElastic::update_particles()
     stress_rate[i][AtomVecSPHGran::YY] = rate(1, 1);
     stress_rate[i][AtomVecSPHGran::XY] = rate(0, 1);
     // continuity: Eq. 7's sum, or -rho tr L with the corrected form's operator
-    drho[i] = corrected_momentum_flag ? -rho[i] * velocity_gradient.trace() : si[DRHO];
+    drho[i] = (corrected_momentum_flag && !total_lagrangian_flag)
+        ? -rho[i] * velocity_gradient.trace()
+        : si[DRHO];
     if (colour_flag) {
       // the colour function includes the particle itself (Eq. 37)
       const int self = type[i] * (atom->ntypes + 1) + type[i];
@@ -885,9 +1035,13 @@ void PairSPHGranElastic::update_particles()
     const Tensor2 sigma =
         total_stress(pressure, deviatoric(0, 0), deviatoric(1, 1), deviatoric(0, 1));
     // the stress term of the momentum equation, column by column
-    const Tensor2 stress_term = corrected_momentum_flag
-        ? Tensor2(sigma * inverse_correction)
-        : Tensor2(sigma * (1.0 / (rho[i] * rho[i])));
+    Tensor2 stress_term;
+    if (total_lagrangian_flag)
+      stress_term = first_piola_term(sigma, deformation_gradient, inverse_correction);
+    else if (corrected_momentum_flag)
+      stress_term = sigma * inverse_correction;
+    else
+      stress_term = sigma * (1.0 / (rho[i] * rho[i]));
     ti[P_XX] = stress_term(0, 0);
     ti[P_YX] = stress_term(1, 0);
     ti[P_XY] = stress_term(0, 1);
@@ -932,10 +1086,12 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
     particles[i].vx = vest[i][0];
     particles[i].vy = vest[i][1];
   }
-  if (corrected_momentum_flag)
-    compute_pair_forces<true>();
+  if (total_lagrangian_flag)
+    compute_pair_forces<true, true>();
+  else if (corrected_momentum_flag)
+    compute_pair_forces<true, false>();
   else
-    compute_pair_forces<false>();
+    compute_pair_forces<false, false>();
 }
 
 /* ----------------------------------------------------------------------
@@ -955,15 +1111,21 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
    sum_j m_j f_ij^n (x_j - x_i) (x) Bf_i^-1 grad_i W_ij = (tr Bf_i / 2) I,
    so with sigma and R symmetric neither term exerts a couple; the
    viscosity is central.
+   TOTAL (lagrangian total), the same in the reference configuration:
+     f_ij = V0_i V0_j (T_i + T_j) grad_0 W_ij - m_i m_j Pi_ij (dW0/dr / r0) (x_i - x_j),
+   T = J sigma F^-T B0^-1 (first_piola_term); the viscosity keeps the
+   reference kernel's magnitude and the current direction, so it stays
+   central.
 ------------------------------------------------------------------------- */
 
-template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
+template <bool CORRECTED, bool TOTAL> void PairSPHGranElastic::compute_pair_forces()
 {
   double **f = atom->f;
   double *desph = atom->desph;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const bool book_artificial_work = artificial_stress_work_flag;
+  double **reference = TOTAL ? fix_reference->astore : nullptr;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -978,8 +1140,9 @@ template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
     const double *ti = stress_terms + NSTRESS * i;
     const Particle &pi = particles[i];
     const double xi = pi.x, yi = pi.y, vxi = pi.vx, vyi = pi.vy, mi = pi.mass;
-    const double vol_i = pi.volume;
+    const double vol_i = TOTAL ? reference[i][REF_VOLUME] : pi.volume;
     const double2 position_i = {xi, yi}, velocity_i = {vxi, vyi};
+    const double2 kernel_position_i = TOTAL ? load2(reference[i]) : position_i;
     // columns of P_i and of R_i
     const double2 stress_x_i = load2(ti + P_XX), stress_y_i = load2(ti + P_XY);
     const double2 art_x_i = load2(ti + ART_XX), art_y_i = load2(ti + ART_XY);
@@ -1018,14 +1181,16 @@ template <bool CORRECTED> void PairSPHGranElastic::compute_pair_forces()
       const double fn = artificial_stress_flag ? fn_i[p] : 0.0;
 
       if (CORRECTED) {
-        const double2 p_g =
-            (stress_x_i + load2(tj + P_XX)) * g[0] + (stress_y_i + load2(tj + P_XY)) * g[1];
+        const double2 g_stress = TOTAL ? dw_i[p] * (kernel_position_i - load2(reference[j])) : g;
+        const double vol_j = TOTAL ? reference[j][REF_VOLUME] : pj.volume;
+        const double2 p_g = (stress_x_i + load2(tj + P_XX)) * g_stress[0] +
+            (stress_y_i + load2(tj + P_XY)) * g_stress[1];
         const double2 art_g =
             (art_x_i + load2(tj + ART_XX)) * g[0] + (art_y_i + load2(tj + ART_XY)) * g[1];
         const double masses = mi * mj;
         const double2 viscous = (-masses * viscosity) * g;
         const double2 artificial = (masses * fn) * art_g;
-        const double2 force = (vol_i * pj.volume) * p_g + viscous + artificial;
+        const double2 force = (vol_i * vol_j) * p_g + viscous + artificial;
         const double2 booked = book_artificial_work ? viscous + artificial : viscous;
         const double booked_work = dv[0] * booked[0] + dv[1] * booked[1];
         force_i += force;
@@ -1208,7 +1373,8 @@ void PairSPHGranElastic::write_restart_settings(FILE *fp)
 {
   const int flags[NFLAGS] = {
       viscosity_flag,          artificial_stress_flag,  xsph_flag,
-      corrected_gradient_flag, corrected_momentum_flag, artificial_stress_work_flag};
+      corrected_gradient_flag, corrected_momentum_flag, artificial_stress_work_flag,
+      total_lagrangian_flag};
   const double values[5] = {viscosity_alpha, viscosity_beta, artificial_stress_epsilon,
                             artificial_stress_exponent, xsph_epsilon};
   fwrite(flags, sizeof(int), NFLAGS, fp);
@@ -1231,6 +1397,7 @@ void PairSPHGranElastic::read_restart_settings(FILE *fp)
   corrected_gradient_flag = flags[3];
   corrected_momentum_flag = flags[4];
   artificial_stress_work_flag = flags[5];
+  total_lagrangian_flag = flags[6];
   viscosity_alpha = values[0];
   viscosity_beta = values[1];
   artificial_stress_epsilon = values[2];

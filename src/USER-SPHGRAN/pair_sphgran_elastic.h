@@ -119,6 +119,8 @@ class PairSPHGranElastic : public Pair {
   // momentum corrected: the angular-momentum-exact form (Bonet & Lok 1999);
   // artificial_stress_work: its work enters the energy equation
   int corrected_momentum_flag, artificial_stress_work_flag;
+  // lagrangian total: kernels and pairs of the reference configuration
+  int total_lagrangian_flag;
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon, artificial_stress_exponent;
   double xsph_epsilon;
@@ -150,6 +152,14 @@ class PairSPHGranElastic : public Pair {
     void resize(int n);
   } stage;
 
+  // lagrangian total: per atom the reference position (x, y), the reference
+  // volume and 1 once taken, in an internal fix STORE/ATOM (ghosts, restart)
+  class FixStoreAtom *fix_reference;
+  bigint reference_pairs;     // pairs of the reference, counted at a first build
+  bigint reference_natoms;    // the atoms they were counted with
+  void capture_reference();
+  void check_reference_pairs(bigint found);
+
   int comm_stage;
   struct CommRecord {
     double *base;
@@ -165,11 +175,11 @@ class PairSPHGranElastic : public Pair {
 
   void allocate();
   void grow_scratch();
-  template <bool ARTIFICIAL_CORRECTION> void compute_gradients();
+  template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void compute_gradients();
   void compute_colour();
   void update_particles();
   void compute_forces(int, int);
-  template <bool CORRECTED> void compute_pair_forces();
+  template <bool CORRECTED, bool TOTAL> void compute_pair_forces();
   void set_reference_density();
   void parse_coeff_values(int, int, char **, SPHGRAN::Material &, double &, double &);
 };

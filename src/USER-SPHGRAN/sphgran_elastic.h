@@ -98,6 +98,32 @@ inline Tensor2 artificial_stress(const Tensor2 &stress, double density, double e
   return r;
 }
 
+// Total Lagrangian SPH (Bonet & Lok 1999 in the reference configuration):
+// F and its rate Fdot from the corrected reference-kernel sums, positions at
+// the end of a step of dt and velocities of its midpoint. Since F is linear
+// in the positions, F - dt/2 Fdot is F at the midpoint, and
+// L = Fdot F_mid^-1 is the step's velocity gradient, centred in time.
+inline Tensor2 midstep_velocity_gradient(const Tensor2 &deformation_gradient,
+                                         const Tensor2 &deformation_rate, double dt)
+{
+  const Tensor2 midstep = deformation_gradient - (0.5 * dt) * deformation_rate;
+  return deformation_rate * midstep.inverse();
+}
+
+// The momentum term of the total form, P B0^-1 with P = J sigma F^-T the
+// first Piola-Kirchhoff stress: f_i = sum_j V0_i V0_j (P_i B0_i^-1 +
+// P_j B0_j^-1) grad_0 W_ij is the transpose of the operator that gives
+// Fdot, so the forces' power is -sum V sigma : L (energy), and since
+// sum_j V0_j (x_j - x_i) (x) B0_i^-1 grad_0 W_ij = F_i, the couple of
+// particle i is V0_i J (sigma - sigma^T) = 0 (angular momentum).
+inline Tensor2 first_piola_term(const Tensor2 &stress, const Tensor2 &deformation_gradient,
+                                const Tensor2 &inverse_reference_correction)
+{
+  const double jacobian = deformation_gradient.determinant();
+  return jacobian * stress * deformation_gradient.inverse().transpose() *
+      inverse_reference_correction;
+}
+
 // sigma : L, the stress power per unit volume, of sigma = s - p I (Eq. 4)
 inline double stress_power(double pressure, const Tensor2 &deviatoric_stress,
                            const Tensor2 &velocity_gradient)
