@@ -233,19 +233,57 @@ TEST(ElasticDisk, CorrectedMomentumConservesEnergyOverThirtyPeriods)
 // with the updated form.
 TEST(TotalLagrangian, RotatesUnstressedAndConservesMomentaAndEnergy)
 {
-    const double rotated = spun_disk_stress("lagrangian total", 2.0, 5000); // 0.33 rad
-    EXPECT_LT(rotated, 10.0);
-    ::testing::Test::RecordProperty("rotated_max_deviatoric_over_centripetal", as_text(rotated));
-    for (int particles : {61, 127}) {
-        const double change =
-            spinning_disk_angular_momentum_change(particles, "lagrangian total", 10000);
-        EXPECT_LT(std::fabs(change), 1e-8) << particles;
-        ::testing::Test::RecordProperty(
-            "angular_momentum_change_total_" + std::to_string(particles), as_text(change));
+    for (const std::string gradient : {"corrected", "quadratic"}) {
+        SCOPED_TRACE(gradient);
+        const std::string options = "lagrangian total gradient " + gradient;
+        const double rotated      = spun_disk_stress(options, 2.0, 5000); // 0.33 rad
+        EXPECT_LT(rotated, 10.0);
+        ::testing::Test::RecordProperty("rotated_max_deviatoric_over_centripetal_" + gradient,
+                                        as_text(rotated));
+        for (int particles : {61, 127}) {
+            const double change = spinning_disk_angular_momentum_change(particles, options, 10000);
+            EXPECT_LT(std::fabs(change), 1e-8) << particles;
+            ::testing::Test::RecordProperty("angular_momentum_change_total_" + gradient + "_" +
+                                                std::to_string(particles),
+                                            as_text(change));
+        }
+        const double energy = vibrating_disk_energy_deviation("viscosity off " + options, 30);
+        EXPECT_LT(energy, 0.005);
+        ::testing::Test::RecordProperty("energy_deviation_30_periods_total_" + gradient,
+                                        as_text(energy));
     }
-    const double energy = vibrating_disk_energy_deviation("viscosity off lagrangian total", 30);
-    EXPECT_LT(energy, 0.005);
-    ::testing::Test::RecordProperty("energy_deviation_30_periods_total", as_text(energy));
+}
+
+// gradient quadratic is exact for quadratic fields, up to the rim: a disk
+// whose particles are moved by u = a (x^2, y^2) / R from its reference has
+// F = diag(1 + 2 a x / R, 1 + 2 a y / R) and rho = rho0 / det F at every
+// particle (round-off asserted, 1e-12 of the strain); the linear
+// correction misses it at the rim by a part of the strain (recorded)
+TEST(TotalLagrangian, QuadraticGradientIsExactForQuadraticDisplacements)
+{
+    const double a = 1e-3;
+    for (const std::string gradient : {"quadratic", "corrected"}) {
+        Lammps lmp;
+        lmp.cmds(disk_scene(61, "lagrangian total gradient " + gradient));
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "run 0"});
+        const auto x0 = lmp.gather(Lammps::X), y0 = lmp.gather(Lammps::Y);
+        char scale[32];
+        snprintf(scale, sizeof(scale), "%.17g", a / RADIUS);
+        lmp.cmds({"variable nx atom x+" + std::string(scale) + "*x*x",
+                  "variable ny atom y+" + std::string(scale) + "*y*y",
+                  "set group all x v_nx y v_ny", "run 0"});
+        const auto rho = lmp.gather(Lammps::RHO);
+        double worst   = 0.0;
+        for (size_t i = 0; i < rho.size(); i++) {
+            const double jacobian =
+                (1.0 + 2.0 * a * x0[i] / RADIUS) * (1.0 + 2.0 * a * y0[i] / RADIUS);
+            const double strain = std::fabs(jacobian - 1.0) + a;
+            worst = std::max(worst, std::fabs(rho[i] * jacobian / RHO0 - 1.0) / strain);
+        }
+        if (gradient == "quadratic") EXPECT_LT(worst, 1e-12);
+        ::testing::Test::RecordProperty("density_error_over_strain_" + gradient, as_text(worst));
+    }
 }
 
 // A standing compressive wave in a body periodic in x and y (uniaxial strain)

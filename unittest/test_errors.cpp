@@ -44,7 +44,7 @@ TEST(BadInput, PairStyleKeywords)
                  "epsilon and n must be > 0");
     expect_error(setup, "pair_style sphgran/elastic xsph 2", "xsph epsilon must be in \\(0, 1\\]");
     expect_error(setup, "pair_style sphgran/elastic gradient sideways",
-                 "gradient must be 'corrected' or 'plain'");
+                 "gradient must be 'corrected', 'plain' or 'quadratic'");
     expect_error(setup, "pair_style sphgran/elastic viscosity one 1", "Expected floating point");
     expect_error(setup, "pair_style sphgran/elastic momentum exact",
                  "momentum must be 'corrected' or 'paper'");
@@ -61,6 +61,9 @@ TEST(BadInput, PairStyleKeywords)
                  "lagrangian total is a corrected form");
     expect_error(setup, "pair_style sphgran/elastic lagrangian total xsph 0.5",
                  "lagrangian total takes no XSPH");
+    expect_error(setup, "pair_style sphgran/elastic gradient quadratic",
+                 "gradient quadratic fits the reference configuration: it needs 'lagrangian "
+                 "total'");
 }
 
 TEST(BadInput, PairCoeff)

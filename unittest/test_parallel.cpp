@@ -42,8 +42,9 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
     if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
 
     // the updated form (the default) and lagrangian total, whose reference
-    // positions and volumes reach the ghosts through fix STORE/ATOM
-    for (const std::string options : {"", "lagrangian total"}) {
+    // positions, volumes and fits reach the ghosts through fix STORE/ATOM
+    for (const std::string options :
+         {"", "lagrangian total", "lagrangian total gradient quadratic"}) {
         State serial(9);
         if (me == 0) {
             Lammps lmp(MPI_COMM_SELF);
@@ -63,9 +64,11 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
         MPI_Allreduce(&owned, &least, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
         EXPECT_GT(least, 61);
         const double diff = relative_difference(serial, state_of(lmp));
+        // measured 8e-12 (updated), 3.9e-12 (total), 6.6e-11 (quadratic,
+        // the order-sensitive one: see the restart test below)
         EXPECT_LT(diff, 1e-10) << options;
-        ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference" +
-                                            std::string(options.empty() ? "" : "_total"),
+        ::testing::Test::RecordProperty("one_vs_two_ranks_relative_difference_" +
+                                            std::to_string(options.size()),
                                         as_text(diff));
     }
 }
@@ -102,8 +105,17 @@ void expect_restart_continues_with(const std::string &pair_options)
         restarted = state_of(lmp);
     }
     // a setup rebuilds the neighbour lists and sorts the atoms: sums in
-    // another order, round-off apart
-    EXPECT_LT(relative_difference(at_once, in_two_runs), 1e-12);
+    // another order, round-off apart. gradient quadratic is more sensitive
+    // to that order: 8e-12 on 2 ranks where the linear correction gives
+    // 1.2e-13 and the updated form 5.5e-14 (1 rank: 4e-14 for all three);
+    // part of it is its weights, which alternate in sign, so that F's sums
+    // cancel 3.2 to 1 where the linear correction's do not (1.0, at the
+    // 61-particle disk's worst particle); the rest is not explained
+    const bool quadratic  = pair_options.find("quadratic") != std::string::npos;
+    const double two_runs = relative_difference(at_once, in_two_runs);
+    EXPECT_LT(two_runs, quadratic ? 3e-11 : 1e-12);
+    ::testing::Test::RecordProperty(
+        "two_runs_relative_difference_" + std::to_string(pair_options.size()), as_text(two_runs));
     expect_restart_continues(at_once, restarted, at_50);
     int me;
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
@@ -114,10 +126,12 @@ void expect_restart_continues_with(const std::string &pair_options)
 } // namespace
 
 // lagrangian total as well: the reference positions and volumes travel in
-// the restart file (fix STORE/ATOM), and the pair style takes them back
+// the restart file (fix STORE/ATOM), and the pair style takes them back;
+// gradient quadratic fits them again at the restarted run's setup
 TEST(Restart, ContinuesAsIfNotStopped)
 {
-    for (const std::string options : {"", "lagrangian total"}) {
+    for (const std::string options :
+         {"", "lagrangian total", "lagrangian total gradient quadratic"}) {
         SCOPED_TRACE(options);
         expect_restart_continues_with(options);
     }

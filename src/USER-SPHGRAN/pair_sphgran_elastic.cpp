@@ -71,8 +71,18 @@ static_assert(GRAD_XY == GRAD_XX + 1 && GRAD_YY == GRAD_YX + 1 && CORR_XY == COR
                   DRHO == CORR_YY + 1 && ART_CORR_XY == ART_CORR_XX + 1 && DEF_XY == DEF_XX + 1 &&
                   DEF_YY == DEF_YX + 1,
               "pass 1 updates these in pairs");
-// the columns of fix_reference's array
-enum { REF_X = 0, REF_Y, REF_VOLUME, REF_TAKEN, NREFERENCE };
+// the columns of fix_reference's array: the reference position and volume,
+// 1 once taken, and (gradient quadratic) 1 once fitted and the rows of the fit
+enum {
+  REF_X = 0,
+  REF_Y,
+  REF_VOLUME,
+  REF_TAKEN,
+  REF_FITTED,
+  REF_FIT,
+  NREFERENCE = REF_FIT + QUADRATIC_FIT
+};
+static_assert(QUADRATIC_MOMENTS <= NGRADIENT, "the fit's moments are summed in gradient_sums");
 const char *const reference_fix_id = "SPHGRAN_REFERENCE";
 
 // two doubles in one SSE register (the vector extension of GCC, Clang and
@@ -153,9 +163,9 @@ inline double artificial_stress_factor(double w, double inv_w_spacing, double ex
 }
 // what the pair style's communications carry: pass 1's sums (reverse),
 // pass 2's inputs (forward), the drift's velocities (forward) and its XSPH
-// sums (reverse)
-enum { STAGE_GRADIENTS, STAGE_STRESS, STAGE_DRIFT_VELOCITY, STAGE_XSPH };
-constexpr int NFLAGS = 7;    // switches in restart files
+// sums (reverse), and the reference fit (forward)
+enum { STAGE_GRADIENTS, STAGE_STRESS, STAGE_DRIFT_VELOCITY, STAGE_XSPH, STAGE_REFERENCE };
+constexpr int NFLAGS = 8;    // switches in restart files
 
 const char *const material_keys[] = {"rho0", "c", "S", "Gamma", "G", "E"};
 constexpr int NMATERIAL = 6;
@@ -178,7 +188,7 @@ PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
-  comm_forward = NSTRESS;
+  comm_forward = std::max((int) NSTRESS, (int) NREFERENCE);
   comm_reverse = NGRADIENT;
 
   viscosity_flag = 1;
@@ -192,6 +202,8 @@ PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
   corrected_momentum_flag = 1;
   artificial_stress_work_flag = 1;
   total_lagrangian_flag = 0;
+  quadratic_gradient_flag = 0;
+  fit_ready = false;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -282,9 +294,13 @@ void PairSPHGranElastic::settings(int narg, char **arg)
                    "(use 'xsph off' to switch it off)");
     } else if (key == "gradient") {
       if (iarg + 1 >= narg ||
-          (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "plain")))
-        error->all(FLERR, "Pair style sphgran/elastic: gradient must be 'corrected' or 'plain'");
-      corrected_gradient_flag = strcmp(arg[iarg + 1], "corrected") == 0;
+          (strcmp(arg[iarg + 1], "corrected") && strcmp(arg[iarg + 1], "plain") &&
+           strcmp(arg[iarg + 1], "quadratic")))
+        error->all(FLERR,
+                   "Pair style sphgran/elastic: gradient must be 'corrected', 'plain' or "
+                   "'quadratic'");
+      corrected_gradient_flag = strcmp(arg[iarg + 1], "plain") != 0;
+      quadratic_gradient_flag = strcmp(arg[iarg + 1], "quadratic") == 0;
       iarg += 2;
     } else if (key == "momentum") {
       if (iarg + 1 >= narg ||
@@ -316,6 +332,10 @@ void PairSPHGranElastic::settings(int narg, char **arg)
   // particles off their velocities: the total form reads that as strain
   // (a spinning disk's rim lags and shears, unlike in the updated form,
   // whose strain comes from the velocities alone)
+  if (quadratic_gradient_flag && !total_lagrangian_flag)
+    error->all(FLERR,
+               "Pair style sphgran/elastic: gradient quadratic fits the reference "
+               "configuration: it needs 'lagrangian total'");
   if (total_lagrangian_flag) {
     if (xsph_given && xsph_flag)
       error->all(FLERR,
@@ -517,8 +537,9 @@ void PairSPHGranElastic::capture_reference()
         fmt::format("{} all STORE/ATOM {} 0 1 1", reference_fix_id, (int) NREFERENCE)));
   fix_reference->restart_reset = 0;
   double **reference = fix_reference->astore;
-  bigint taken = 0, all_taken = 0;
+  bigint taken = 0, all_taken = 0, unfitted = 0, all_unfitted = 0;
   for (int i = 0; i < atom->nlocal; i++) {
+    if (reference[i][REF_FITTED] == 0.0) unfitted++;
     if (reference[i][REF_TAKEN] != 0.0) continue;
     taken++;
     double unwrapped[3];
@@ -531,8 +552,74 @@ void PairSPHGranElastic::capture_reference()
   // the first build counts the pairs of the reference, again when atoms came
   // or went (atoms moved between runs keep the count, and are checked)
   MPI_Allreduce(&taken, &all_taken, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (all_taken || atom->natoms != reference_natoms) reference_pairs = -1;
+  MPI_Allreduce(&unfitted, &all_unfitted, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  const bool atoms_changed = all_taken || atom->natoms != reference_natoms;
+  if (atoms_changed) reference_pairs = -1;
+  // the fits stay as long as the atoms do: fitted again, the moments'
+  // sums in another order (a sort) would change them at round-off, which
+  // the fit's conditioning amplifies (a run in two parts differed by 1e-10)
+  // (a pair style made anew, as by read_restart, keeps the fits it finds)
+  const bool atoms_went = reference_natoms > 0 && atom->natoms != reference_natoms;
+  fit_ready = !all_taken && !atoms_went && all_unfitted == 0;
   reference_natoms = atom->natoms;
+}
+
+/* ----------------------------------------------------------------------
+   gradient quadratic: the fit of each particle (quadratic_fit_rows) from
+   its reference neighbourhood, at the first evaluation of a run (the
+   reference does not change; atoms may have come since the last run); the
+   ghosts get it now and at every later build with fix STORE/ATOM's borders
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute_reference_fit()
+{
+  double **reference = fix_reference->astore;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const int nclear = newton_pair ? nlocal + atom->nghost : nlocal;
+  const int ntp1 = atom->ntypes + 1;
+  memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
+  // the basis is scaled by each particle's own h
+  auto own_inv_h = [&](int type) {
+    return kernels[type * ntp1 + type].inv_h;
+  };
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = atom->type[i];
+    const double inv_h_i = own_inv_h(itype);
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (atom->molecule[j] != atom->molecule[i]) continue;
+      const int jtype = atom->type[j];
+      const double dx = reference[j][REF_X] - reference[i][REF_X];
+      const double dy = reference[j][REF_Y] - reference[i][REF_Y];
+      const double rsq = dx * dx + dy * dy;
+      if (rsq >= cutsq[itype][jtype]) continue;
+      const double w = kernels[itype * ntp1 + jtype].value(sqrt(rsq));
+      add_quadratic_moments(gradient_sums + NGRADIENT * i,
+                            quadratic_basis(dx * inv_h_i, dy * inv_h_i),
+                            reference[j][REF_VOLUME] * w);
+      if (newton_pair || j < nlocal) {
+        const double inv_h_j = own_inv_h(jtype);
+        add_quadratic_moments(gradient_sums + NGRADIENT * j,
+                              quadratic_basis(-dx * inv_h_j, -dy * inv_h_j),
+                              reference[i][REF_VOLUME] * w);
+      }
+    }
+  }
+  if (newton_pair) {
+    comm_stage = STAGE_GRADIENTS;
+    comm->reverse_comm(this);
+  }
+  for (int i = 0; i < nlocal; i++) {
+    quadratic_fit_rows(gradient_sums + NGRADIENT * i, reference[i] + REF_FIT);
+    reference[i][REF_FITTED] = 1.0;
+  }
+  comm_stage = STAGE_REFERENCE;
+  comm->forward_comm(this);
+  fit_ready = true;
 }
 
 /* ----------------------------------------------------------------------
@@ -631,12 +718,15 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   grow_scratch();
 
-  if (total_lagrangian_flag)
-    compute_gradients<false, true>();
+  if (quadratic_gradient_flag) {
+    if (!fit_ready) compute_reference_fit();
+    compute_gradients<false, true, true>();
+  } else if (total_lagrangian_flag)
+    compute_gradients<false, true, false>();
   else if (corrected_momentum_flag && artificial_stress_flag)
-    compute_gradients<true, false>();
+    compute_gradients<true, false, false>();
   else
-    compute_gradients<false, false>();
+    compute_gradients<false, false, false>();
   if (force->newton_pair) {
     comm_stage = STAGE_GRADIENTS;
     comm->reverse_comm(this);
@@ -659,10 +749,13 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
    that makes it couple-free (see compute_pair_forces).
    TOTAL (lagrangian total): the pairs, kernels and volumes are those of the
    reference configuration X: the sums are Fdot and F - I, each times
-   B0 = sum_j V0_j (X_j - X_i) (x) grad_0 W_ij
+   B0 = sum_j V0_j (X_j - X_i) (x) grad_0 W_ij; with QUADRATIC (gradient
+   quadratic) the weights are the fit's c_ij and c_ji instead, which need
+   no B0 (quadratic_gradient_weight)
 ------------------------------------------------------------------------- */
 
-template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void PairSPHGranElastic::compute_gradients()
+template <bool ARTIFICIAL_CORRECTION, bool TOTAL, bool QUADRATIC>
+void PairSPHGranElastic::compute_gradients()
 {
   double **x = atom->x;
   double **v = atom->v;
@@ -702,11 +795,14 @@ template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void PairSPHGranElastic::compu
     pair_dw_over_r.resize(pair_j.size());
     pair_stress_factor.resize(pair_j.size());
   }
+  if (QUADRATIC && (bigint) pair_fit_weights.size() < 4 * (bigint) pair_j.size())
+    pair_fit_weights.resize(4 * pair_j.size());
   first_pair.resize(inum + 1);
   stage.resize(most_neighbours);
   int *j_out = pair_j.data();
   double *w_out = pair_w.data(), *dw_out = pair_dw_over_r.data();
   double *fn_out = pair_stress_factor.data();
+  double *fit_out = QUADRATIC ? pair_fit_weights.data() : nullptr;
   double *stage_rsq = stage.r_squared.data(), *stage_inv_h = stage.inv_h.data();
   double *stage_alpha = stage.alpha_d.data();
   double *stage_inv_ws = stage.inv_w_spacing.data();
@@ -720,6 +816,8 @@ template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void PairSPHGranElastic::compu
     const double mi = pi.mass, vol_i = TOTAL ? reference[i][REF_VOLUME] : pi.volume;
     // the kernel's geometry: the current positions, or the reference ones
     const double kxi = TOTAL ? reference[i][REF_X] : xi, kyi = TOTAL ? reference[i][REF_Y] : yi;
+    const double *fit_rows_i = QUADRATIC ? reference[i] + REF_FIT : nullptr;
+    const double fit_inv_h_i = QUADRATIC ? kernels[pi.type * ntp1 + pi.type].inv_h : 0.0;
     const int itype = pi.type;
     const tagint moli = pi.molecule;
     const int *jlist = firstneigh[i];
@@ -773,22 +871,43 @@ template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void PairSPHGranElastic::compu
       const double2 dk = TOTAL ? kernel_position_i - load2(reference[j]) : d;
       const double2 volume_mass_j = TOTAL ? double2{reference[j][REF_VOLUME], pj.mass}
                                           : load2(&pj.volume);
-      const double2 g = dw_over_r * dk;    // grad_i W_ij
+      // grad_i W_ij; with QUADRATIC, i's weight c_ij, and j's -c_ji
+      double2 g = dw_over_r * dk, g_j = g;
+      if (QUADRATIC) {
+        const double w_p = w_i[p];
+        const double *rows_j = reference[j] + REF_FIT;
+        quadratic_gradient_weight(fit_rows_i, -dk[0] * fit_inv_h_i, -dk[1] * fit_inv_h_i,
+                                  w_p * fit_inv_h_i, g[0], g[1]);
+        const double inv_h_j = kernels[pj.type * ntp1 + pj.type].inv_h;
+        double cx, cy;
+        quadratic_gradient_weight(rows_j, dk[0] * inv_h_j, dk[1] * inv_h_j, w_p * inv_h_j, cx, cy);
+        g_j = double2{-cx, -cy};
+        // pass 2 reads them back
+        double *weights = fit_out + 4 * (npairs + p);
+        memcpy(weights, &g, sizeof(g));
+        memcpy(weights + 2, &g_j, sizeof(g_j));
+      }
       const double v_dot_grad = dv[0] * g[0] + dv[1] * g[1];
 
       // (v_j - v_i) (x) grad_i W and (x_j - x_i) (x) grad_i W, the same for both sides
       const double2 grad_x = -dv[0] * g, grad_y = -dv[1] * g, corr_x = -dk[0] * g;
       const double2 corr_yy_drho = {-dk[1] * g[1], v_dot_grad};
+      const double2 grad_x_j = QUADRATIC ? -dv[0] * g_j : grad_x;
+      const double2 grad_y_j = QUADRATIC ? -dv[1] * g_j : grad_y;
 
       grad_x_i += volume_mass_j[0] * grad_x;
       grad_y_i += volume_mass_j[0] * grad_y;
-      corr_x_i += volume_mass_j[0] * corr_x;
-      corr_yy_drho_i += volume_mass_j * corr_yy_drho;
+      if (!QUADRATIC) {
+        corr_x_i += volume_mass_j[0] * corr_x;
+        corr_yy_drho_i += volume_mass_j * corr_yy_drho;
+      }
       // F - I from the displacements u = x - X, (u_j - u_i) (x) grad_0 W: its
       // terms are as small as the strain, so the order of the sums (which a
       // sort or a rank count changes) perturbs J far less than sums of O(1)
       const double2 du = d - dk;
       const double2 def_x = -du[0] * g, def_y = -du[1] * g;
+      const double2 def_x_j = QUADRATIC ? -du[0] * g_j : def_x;
+      const double2 def_y_j = QUADRATIC ? -du[1] * g_j : def_y;
       if (TOTAL) {
         def_x_i += volume_mass_j[0] * def_x;
         def_y_i += volume_mass_j[0] * def_y;
@@ -802,17 +921,19 @@ template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void PairSPHGranElastic::compu
 
       if (newton_pair || j < nlocal) {
         double *sj = gradient_sums + NGRADIENT * j;
-        add2(sj + GRAD_XX, vol_i * grad_x);
-        add2(sj + GRAD_YX, vol_i * grad_y);
-        add2(sj + CORR_XX, vol_i * corr_x);
-        add2(sj + CORR_YY, volume_mass_i * corr_yy_drho);
+        add2(sj + GRAD_XX, vol_i * grad_x_j);
+        add2(sj + GRAD_YX, vol_i * grad_y_j);
+        if (!QUADRATIC) {
+          add2(sj + CORR_XX, vol_i * corr_x);
+          add2(sj + CORR_YY, volume_mass_i * corr_yy_drho);
+        }
         if (ARTIFICIAL_CORRECTION) {
           add2(sj + ART_CORR_XX, (mi * art_c * d[0]) * d);
           sj[ART_CORR_YY] += mi * art_c * d[1] * d[1];
         }
         if (TOTAL) {
-          add2(sj + DEF_XX, vol_i * def_x);
-          add2(sj + DEF_YX, vol_i * def_y);
+          add2(sj + DEF_XX, vol_i * def_x_j);
+          add2(sj + DEF_YX, vol_i * def_y_j);
         }
       }
     }
@@ -958,9 +1079,9 @@ void PairSPHGranElastic::update_particles()
     // L = (sum V_j (v_j - v_i) (x) grad W) B^-1 is exact for linear velocity
     // fields, so rigid rotation gives no strain rate even at the surface;
     // a B too ill-conditioned to invert (a particle nearly alone) keeps
-    // the plain sums
+    // the plain sums; the quadratic fit's weights are corrected already
     Tensor2 inverse_correction = Tensor2::Identity();
-    if (corrected_gradient_flag) {
+    if (corrected_gradient_flag && !quadratic_gradient_flag) {
       Tensor2 correction;
       correction << si[CORR_XX], si[CORR_XY], si[CORR_XY], si[CORR_YY];
       if (correction.determinant() > 1.0e-6) inverse_correction = correction.inverse();
@@ -982,6 +1103,9 @@ void PairSPHGranElastic::update_particles()
       velocity_gradient =
           midstep_velocity_gradient(deformation_gradient, velocity_gradient, state_dt);
       const double current_density = atom->rmass[i] / (jacobian * reference[i][REF_VOLUME]);
+      // (an evaluation without a step takes the density of the configuration
+      // as it is: atoms moved between runs)
+      if (state_dt == 0.0) rho[i] = current_density;
       si[DRHO] = state_dt > 0.0 ? (current_density - rho[i]) / state_dt : 0.0;
     }
 
@@ -1086,12 +1210,14 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
     particles[i].vx = vest[i][0];
     particles[i].vy = vest[i][1];
   }
-  if (total_lagrangian_flag)
-    compute_pair_forces<true, true>();
+  if (quadratic_gradient_flag)
+    compute_pair_forces<true, true, true>();
+  else if (total_lagrangian_flag)
+    compute_pair_forces<true, true, false>();
   else if (corrected_momentum_flag)
-    compute_pair_forces<true, false>();
+    compute_pair_forces<true, false, false>();
   else
-    compute_pair_forces<false, false>();
+    compute_pair_forces<false, false, false>();
 }
 
 /* ----------------------------------------------------------------------
@@ -1115,10 +1241,11 @@ void PairSPHGranElastic::compute_forces(int /*eflag*/, int /*vflag*/)
      f_ij = V0_i V0_j (T_i + T_j) grad_0 W_ij - m_i m_j Pi_ij (dW0/dr / r0) (x_i - x_j),
    T = J sigma F^-T B0^-1 (first_piola_term); the viscosity keeps the
    reference kernel's magnitude and the current direction, so it stays
-   central.
+   central. QUADRATIC (gradient quadratic): T = P, and the stress's force is
+   V0_i V0_j (P_i c_ij - P_j c_ji) with the fit's weights.
 ------------------------------------------------------------------------- */
 
-template <bool CORRECTED, bool TOTAL> void PairSPHGranElastic::compute_pair_forces()
+template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void PairSPHGranElastic::compute_pair_forces()
 {
   double **f = atom->f;
   double *desph = atom->desph;
@@ -1143,6 +1270,8 @@ template <bool CORRECTED, bool TOTAL> void PairSPHGranElastic::compute_pair_forc
     const double vol_i = TOTAL ? reference[i][REF_VOLUME] : pi.volume;
     const double2 position_i = {xi, yi}, velocity_i = {vxi, vyi};
     const double2 kernel_position_i = TOTAL ? load2(reference[i]) : position_i;
+    const double *fit_weights_i = QUADRATIC ? pair_fit_weights.data() + 4 * first_pair[ii]
+                                            : nullptr;
     // columns of P_i and of R_i
     const double2 stress_x_i = load2(ti + P_XX), stress_y_i = load2(ti + P_XY);
     const double2 art_x_i = load2(ti + ART_XX), art_y_i = load2(ti + ART_XY);
@@ -1181,10 +1310,19 @@ template <bool CORRECTED, bool TOTAL> void PairSPHGranElastic::compute_pair_forc
       const double fn = artificial_stress_flag ? fn_i[p] : 0.0;
 
       if (CORRECTED) {
-        const double2 g_stress = TOTAL ? dw_i[p] * (kernel_position_i - load2(reference[j])) : g;
+        const double2 dk = TOTAL ? kernel_position_i - load2(reference[j]) : d;
         const double vol_j = TOTAL ? reference[j][REF_VOLUME] : pj.volume;
-        const double2 p_g = (stress_x_i + load2(tj + P_XX)) * g_stress[0] +
-            (stress_y_i + load2(tj + P_XY)) * g_stress[1];
+        double2 p_g;
+        if (QUADRATIC) {
+          // P_i c_ij - P_j c_ji, with pass 1's c_ij and -c_ji
+          const double2 c_i = load2(fit_weights_i + 4 * p), c_j = load2(fit_weights_i + 4 * p + 2);
+          p_g = stress_x_i * c_i[0] + stress_y_i * c_i[1] + load2(tj + P_XX) * c_j[0] +
+              load2(tj + P_XY) * c_j[1];
+        } else {
+          const double2 g_stress = TOTAL ? dw_i[p] * dk : g;
+          p_g = (stress_x_i + load2(tj + P_XX)) * g_stress[0] +
+              (stress_y_i + load2(tj + P_XY)) * g_stress[1];
+        }
         const double2 art_g =
             (art_x_i + load2(tj + ART_XX)) * g[0] + (art_y_i + load2(tj + ART_XY)) * g[1];
         const double masses = mi * mj;
@@ -1286,6 +1424,9 @@ PairSPHGranElastic::CommRecord PairSPHGranElastic::comm_record() const
       return {stress_terms, NSTRESS, NSTRESS};
     case STAGE_DRIFT_VELOCITY:
       return {atom->v ? &atom->v[0][0] : nullptr, 3, 2};
+    case STAGE_REFERENCE:
+      return {fix_reference->astore ? &fix_reference->astore[0][0] : nullptr, NREFERENCE,
+              NREFERENCE};
     default:
       return {xsph_correction ? &xsph_correction[0][0] : nullptr, 2, 2};
   }
@@ -1374,7 +1515,7 @@ void PairSPHGranElastic::write_restart_settings(FILE *fp)
   const int flags[NFLAGS] = {
       viscosity_flag,          artificial_stress_flag,  xsph_flag,
       corrected_gradient_flag, corrected_momentum_flag, artificial_stress_work_flag,
-      total_lagrangian_flag};
+      total_lagrangian_flag,   quadratic_gradient_flag};
   const double values[5] = {viscosity_alpha, viscosity_beta, artificial_stress_epsilon,
                             artificial_stress_exponent, xsph_epsilon};
   fwrite(flags, sizeof(int), NFLAGS, fp);
@@ -1398,6 +1539,7 @@ void PairSPHGranElastic::read_restart_settings(FILE *fp)
   corrected_momentum_flag = flags[4];
   artificial_stress_work_flag = flags[5];
   total_lagrangian_flag = flags[6];
+  quadratic_gradient_flag = flags[7];
   viscosity_alpha = values[0];
   viscosity_beta = values[1];
   artificial_stress_epsilon = values[2];

@@ -119,8 +119,9 @@ class PairSPHGranElastic : public Pair {
   // momentum corrected: the angular-momentum-exact form (Bonet & Lok 1999);
   // artificial_stress_work: its work enters the energy equation
   int corrected_momentum_flag, artificial_stress_work_flag;
-  // lagrangian total: kernels and pairs of the reference configuration
-  int total_lagrangian_flag;
+  // lagrangian total: kernels and pairs of the reference configuration;
+  // gradient quadratic: its gradient fitted exact for quadratic fields
+  int total_lagrangian_flag, quadratic_gradient_flag;
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon, artificial_stress_exponent;
   double xsph_epsilon;
@@ -142,6 +143,7 @@ class PairSPHGranElastic : public Pair {
   std::vector<int> pair_j;
   std::vector<double> pair_w, pair_dw_over_r;
   std::vector<double> pair_stress_factor;    // f_ij^n of Eq. 17, with the artificial stress
+  std::vector<double> pair_fit_weights;      // gradient quadratic: c_ij and -c_ji per pair
   std::vector<int> first_pair;               // per ilist entry, and one past the end
   // one particle's pairs, staged column by column so that the kernel and the
   // XSPH weights (pass 1) and the artificial viscosity (pass 2) are computed
@@ -158,6 +160,8 @@ class PairSPHGranElastic : public Pair {
   bigint reference_pairs;     // pairs of the reference, counted at a first build
   bigint reference_natoms;    // the atoms they were counted with
   void capture_reference();
+  bool fit_ready;    // the quadratic fit of every atom is in fix_reference
+  void compute_reference_fit();
   void check_reference_pairs(bigint found);
 
   int comm_stage;
@@ -175,11 +179,11 @@ class PairSPHGranElastic : public Pair {
 
   void allocate();
   void grow_scratch();
-  template <bool ARTIFICIAL_CORRECTION, bool TOTAL> void compute_gradients();
+  template <bool ARTIFICIAL_CORRECTION, bool TOTAL, bool QUADRATIC> void compute_gradients();
   void compute_colour();
   void update_particles();
   void compute_forces(int, int);
-  template <bool CORRECTED, bool TOTAL> void compute_pair_forces();
+  template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void compute_pair_forces();
   void set_reference_density();
   void parse_coeff_values(int, int, char **, SPHGRAN::Material &, double &, double &);
 };

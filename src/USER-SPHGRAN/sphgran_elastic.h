@@ -124,6 +124,80 @@ inline Tensor2 first_piola_term(const Tensor2 &stress, const Tensor2 &deformatio
       inverse_reference_correction;
 }
 
+// Quadratic-consistent gradient of the total form, a moving-least-squares
+// fit in the reference configuration: with the basis P(D) = (Dx, Dy, Dx^2,
+// Dx Dy, Dy^2) of D = (X_j - X_i) / h and the moments
+// M_i = sum_j V0_j W_ij P P^T, the gradient of a field f is
+// sum_j V0_j (f_j - f_i) c_ij with c_ij = (first two rows of M_i^-1) P W_ij / h,
+// exact for fields up to quadratic (the bending of a plate, which the linear
+// correction gets wrong at free faces, where the neighbourhood is one-sided).
+// It reproduces linear fields, so sum_j V0_j (X_j - X_i) (x) c_ij = I: the
+// couple and energy arguments of first_piola_term hold with c_ij for
+// B0^-1 grad_0 W_ij.
+constexpr int QUADRATIC_BASIS = 5;
+constexpr int QUADRATIC_MOMENTS = 15;    // the upper triangle of M
+constexpr int QUADRATIC_FIT = 2 * QUADRATIC_BASIS;
+using QuadraticBasis = Eigen::Matrix<double, QUADRATIC_BASIS, 1>;
+
+inline QuadraticBasis quadratic_basis(double dx, double dy)
+{
+  QuadraticBasis p;
+  p << dx, dy, dx * dx, dx * dy, dy * dy;
+  return p;
+}
+
+// adds V0_j W_ij P P^T to the upper triangle, row by row
+inline void add_quadratic_moments(double *moments, const QuadraticBasis &p, double weight)
+{
+  int k = 0;
+  for (int a = 0; a < QUADRATIC_BASIS; a++)
+    for (int b = a; b < QUADRATIC_BASIS; b++) moments[k++] += weight * p(a) * p(b);
+}
+
+// the first two rows of M^-1, row by row; where M cannot be inverted (too
+// few neighbours, or all on a line) the linear fit's rows instead (M's
+// upper-left 2 x 2 block), and zeros for a particle without neighbours
+inline void quadratic_fit_rows(const double *moments, double *rows)
+{
+  Eigen::Matrix<double, QUADRATIC_BASIS, QUADRATIC_BASIS> m;
+  int k = 0;
+  for (int a = 0; a < QUADRATIC_BASIS; a++)
+    for (int b = a; b < QUADRATIC_BASIS; b++) m(a, b) = m(b, a) = moments[k++];
+  for (int c = 0; c < QUADRATIC_FIT; c++) rows[c] = 0.0;
+  Eigen::LLT<Eigen::Matrix<double, QUADRATIC_BASIS, QUADRATIC_BASIS>> full(m);
+  if (full.info() == Eigen::Success && full.rcond() > 1.0e-10) {
+    const Eigen::Matrix<double, QUADRATIC_BASIS, QUADRATIC_BASIS> inverse =
+        full.solve(Eigen::Matrix<double, QUADRATIC_BASIS, QUADRATIC_BASIS>::Identity());
+    for (int c = 0; c < QUADRATIC_BASIS; c++) {
+      rows[c] = inverse(0, c);
+      rows[QUADRATIC_BASIS + c] = inverse(1, c);
+    }
+    return;
+  }
+  const Eigen::Matrix2d linear = m.topLeftCorner<2, 2>();
+  if (linear.determinant() > 1.0e-12 * linear.squaredNorm()) {
+    const Eigen::Matrix2d inverse = linear.inverse();
+    rows[0] = inverse(0, 0);
+    rows[1] = inverse(0, 1);
+    rows[QUADRATIC_BASIS] = inverse(1, 0);
+    rows[QUADRATIC_BASIS + 1] = inverse(1, 1);
+  }
+}
+
+// c_ij = rows P(D) W_ij / h, D = (X_j - X_i) / h
+inline void quadratic_gradient_weight(const double *rows, double dx, double dy, double w_over_h,
+                                      double &cx, double &cy)
+{
+  const double p[QUADRATIC_BASIS] = {dx, dy, dx * dx, dx * dy, dy * dy};
+  double sx = 0.0, sy = 0.0;
+  for (int c = 0; c < QUADRATIC_BASIS; c++) {
+    sx += rows[c] * p[c];
+    sy += rows[QUADRATIC_BASIS + c] * p[c];
+  }
+  cx = sx * w_over_h;
+  cy = sy * w_over_h;
+}
+
 // sigma : L, the stress power per unit volume, of sigma = s - p I (Eq. 4)
 inline double stress_power(double pressure, const Tensor2 &deviatoric_stress,
                            const Tensor2 &velocity_gradient)
