@@ -289,18 +289,20 @@ TEST(Collision, RimPointsStopTheSpin)
 // collision now exerts no couple, and the total angular momentum is kept to
 // round-off (< 1e-6 of L asserted; 2% of L changed with the paper's
 // momentum equation, RimPointsStopTheSpin). The disks leave spinning at
-// R omega < 3% of the 1 m/s impact speed at 61 and 127 particles; the
-// deflection against the rigid-disk ideal is recorded.
+// R omega < 3% of the 1 m/s impact speed at 61 and 127 particles, with
+// the updated form and with lagrangian total.
 TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
 {
-    for (int particles : {61, 127})
-        for (double offset : {0.2, 0.4, 0.6}) {
-            const Oblique o =
-                oblique_collision(particles, "colour rim_points 2", offset, "momentum corrected");
-            EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
-            EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
-            EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
-        }
+    // the total Lagrangian form too: its disks' forces are couple-free as well
+    for (const std::string form : {"momentum corrected", "lagrangian total"})
+        for (int particles : {61, 127})
+            for (double offset : {0.2, 0.4, 0.6}) {
+                const Oblique o = oblique_collision(particles, "colour rim_points 2", offset, form);
+                EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6)
+                    << form << " " << particles << " " << offset;
+                EXPECT_LT(o.energy_change, 0.0) << form << " " << particles << " " << offset;
+                EXPECT_LT(o.rim_speed, 0.03) << form << " " << particles << " " << offset;
+            }
 }
 
 // Oblique, the outline law (normal outline): the contact integrates the
