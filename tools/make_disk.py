@@ -8,6 +8,13 @@ share of its area, V = pi R^2 / N, and mass m = rho0 V.  The paper's disk
 (IMECE2016-67553, Table 2) is K = 4 (61 particles) with R = 3.026 mm,
 so dp = 0.6724 mm and h = 1.5 dp = 1.0087 mm.
 
+With --poles each ring k is turned so that its top two particles sit at
+90 +- 30/k degrees (and its bottom two at 270 +- 30/k): the disk is then
+mirror-symmetric about the y axis and rests on two rim particles under a
+flat wall at either pole, as the Brazilian test loads it (the plain rings,
+turned to put two rim particles under the wall, are not mirror-symmetric
+about the load axis when K is even, and the disk rocks between the walls).
+
 With --dem it writes the same disk as one LAMMPS granular particle (atom_style
 sphere): diameter 2R and mass rho0 pi R^2, for the DEM twin of a scene.
 
@@ -28,13 +35,14 @@ def rings_for(particles):
     return k
 
 
-def disk(rings, radius):
+def disk(rings, radius, poles=False):
     """Particle positions of a disk of the given number of rings and radius."""
     spacing = radius / (rings + 0.5)
     points = [(0.0, 0.0)]
     for k in range(1, rings + 1):
+        offset = math.radians(90.0 - 30.0 / k) if poles else 0.0
         for j in range(6 * k):
-            angle = 2.0 * math.pi * j / (6 * k)
+            angle = offset + 2.0 * math.pi * j / (6 * k)
             points.append((k * spacing * math.cos(angle), k * spacing * math.sin(angle)))
     return spacing, points
 
@@ -47,6 +55,8 @@ def main(argv=None):
     parser.add_argument("--thickness", type=float, default=1.0,
                         help="out-of-plane thickness (m); 2D LAMMPS masses are per this thickness")
     parser.add_argument("--type", type=int, default=1, help="atom type of the particles")
+    parser.add_argument("--poles", action="store_true",
+                        help="turn each ring to put two particles at 90 +- 30/k degrees (Brazilian test)")
     parser.add_argument("--dem", action="store_true", help="one granular particle instead of SPH rings")
     parser.add_argument("-o", "--output", required=True, help="molecule file to write")
     args = parser.parse_args(argv)
@@ -58,14 +68,14 @@ def main(argv=None):
     except ValueError as err:
         print(f"make_disk.py: {err}", file=sys.stderr)
         return 2
-    spacing, points = disk(rings, args.radius)
+    spacing, points = disk(rings, args.radius, args.poles)
     n = len(points)
     mass = args.rho0 * math.pi * args.radius**2 * args.thickness / n
     h = 1.5 * spacing
     with open(args.output, "w") as out:
         out.write(f"# SPH disk: {n} particles in {rings + 1} rings, radius {args.radius:.6g} m, "
                   f"dp {spacing:.6g} m, h = 1.5 dp = {h:.6g} m, rho0 {args.rho0:g} kg/m^3 "
-                  f"(tools/make_disk.py)\n\n")
+                  f"(tools/make_disk.py{' --poles' if args.poles else ''})\n\n")
         out.write(f"{n} atoms\n")
         out.write(f"{mass * n:.10g} mass\n\n")
         out.write("Coords\n\n")
