@@ -1,0 +1,192 @@
+#!/usr/bin/env python3
+"""The Brazilian test's static equilibrium with the pair style's linearised
+operator, outside LAMMPS: what the centre particle's disagreement with its
+neighbours comes from, and what cures it or not.
+
+The disk of tools/make_disk.py (rings, --poles orientation by default, or the
+plain rings turned as the deck once did), the corrected gradient of
+pair_style sphgran/elastic (c_ij = B_i^-1 grad_i W_ij; the updated and the
+total Lagrangian forms share it at small strain), plane-strain Hooke with the
+EOS bulk modulus rho0 c^2 and G, the forces of the corrected momentum
+equation f_i = sum_j V_i V_j (sigma_i c_ij - sigma_j c_ji); two forces F/2 on
+the two top particles and on the two bottom ones. It solves K u = f and
+prints the centre particle's and its first ring's stresses against the
+two-point closed form (examples/brazilian/README.md).
+
+Variants (each a candidate cure):
+  --volumes annulus   each particle's volume its ring's annulus share (the
+                      centre pi dp^2 / 4, the others pi dp^2 / 3) instead of
+                      the template's equal shares
+  --hexagonal-core K  the inner K rings on the hexagons of a hexagonal
+                      lattice (6k particles on the hexagon of radius k dp),
+                      the outer ones circles
+  --uniform-stress    the weights corrected, c_ij + W_ij (a_i + M_i D_ji),
+                      so that a uniform stress is an equilibrium at every
+                      interior particle (sum_j V_j (c_ij - c_ji) = 0) and
+                      the gradient stays exact for linear fields
+
+Usage: brazilian_static_model.py [--particles 61 127] [--plain] [--volumes annulus]
+                                 [--hexagonal-core 2] [--uniform-stress]
+"""
+import argparse
+import math
+
+import numpy as np
+
+RADIUS = 3.026e-3
+RHO0, SOUND, SHEAR = 11340.0, 1190.0, 5.6e9
+
+
+def ring_disk(rings, poles, hexagonal_core=0):
+    spacing = RADIUS / (rings + 0.5)
+    points = [(0.0, 0.0)]
+    for k in range(1, rings + 1):
+        if k <= hexagonal_core:
+            corners = [k * spacing * np.array([math.cos(math.pi * m / 3), math.sin(math.pi * m / 3)])
+                       for m in range(7)]
+            points += [tuple(corners[m] + (corners[m + 1] - corners[m]) * i / k)
+                       for m in range(6) for i in range(k)]
+            continue
+        offset = math.radians(90.0 - 30.0 / k) if poles else 0.0
+        points += [(k * spacing * math.cos(offset + 2 * math.pi * j / (6 * k)),
+                    k * spacing * math.sin(offset + 2 * math.pi * j / (6 * k))) for j in range(6 * k)]
+    points = np.array(points)
+    if not poles:    # the deck's old turn: two rim particles under each wall
+        step = 60.0 / rings
+        turn = math.radians((90.0 - step / 2) % step)
+        rotation = np.array([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]])
+        points = points @ rotation.T
+    return points, spacing
+
+
+def kernel(h):
+    alpha = 15.0 / (7.0 * math.pi * h * h)
+
+    def w(r):
+        q = r / h
+        return alpha * (2 / 3 - q * q + q ** 3 / 2) if q < 1 else (alpha * (2 - q) ** 3 / 6 if q < 2 else 0.0)
+
+    def dw(r):
+        q = r / h
+        return alpha / h * (-2 * q + 1.5 * q * q) if q < 1 else (-0.5 * alpha / h * (2 - q) ** 2 if q < 2 else 0.0)
+    return w, dw
+
+
+def corrected_weights(points, volumes, h):
+    """per particle: its neighbours and c_ij = B_i^-1 grad_i W_ij"""
+    _, dw = kernel(h)
+    weights = []
+    for xi in points:
+        d = points - xi
+        r = np.hypot(d[:, 0], d[:, 1])
+        near = np.where((r > 0) & (r < 2 * h))[0]
+        grad = np.array([dw(r[j]) / r[j] for j in near])[:, None] * -d[near]
+        b = (volumes[near][:, None] * d[near]).T @ grad
+        weights.append((near, (np.linalg.inv(b) @ grad.T).T))
+    return weights
+
+
+def uniform_stress_weights(points, volumes, h, weights):
+    """the least-norm correction W_ij (a_i + M_i D_ji) that keeps the
+    gradient exact for linear fields and makes sum_j V_j (c_ij - c_ji) zero
+    at the particles whose support lies inside the disk"""
+    w, _ = kernel(h)
+    n = len(points)
+    where = [{j: k for k, j in enumerate(near)} for near, _ in weights]
+    rows, rhs = [], []
+    for i, (near, c) in enumerate(weights):
+        linear = np.zeros((4, 6 * n))
+        moment = np.zeros((2, 2))
+        for k, j in enumerate(near):
+            d = points[j] - points[i]
+            wij = w(np.hypot(*d))
+            moment += volumes[j] * np.outer(d, c[k])
+            for p in range(2):
+                for q in range(2):
+                    linear[2 * p + q, 6 * i + q] += volumes[j] * d[p] * wij
+                    linear[2 * p + q, 6 * i + 2 + 2 * q: 6 * i + 4 + 2 * q] += volumes[j] * d[p] * wij * d
+        rows.append(linear)
+        rhs.append((np.eye(2) - moment).ravel())
+        if np.hypot(*points[i]) + 2 * h > RADIUS:
+            continue    # a free surface needs tractions to hold a uniform stress
+        balance = np.zeros((2, 6 * n))
+        residual = np.zeros(2)
+        for k, j in enumerate(near):
+            d = points[j] - points[i]
+            wij = w(np.hypot(*d))
+            residual += volumes[j] * (c[k] - weights[j][1][where[j][i]])
+            for q in range(2):
+                balance[q, 6 * i + q] += volumes[j] * wij
+                balance[q, 6 * i + 2 + 2 * q: 6 * i + 4 + 2 * q] += volumes[j] * wij * d
+                balance[q, 6 * j + q] -= volumes[j] * wij
+                balance[q, 6 * j + 2 + 2 * q: 6 * j + 4 + 2 * q] += volumes[j] * wij * d
+        rows.append(balance)
+        rhs.append(-residual)
+    x = np.linalg.lstsq(np.vstack(rows), np.concatenate(rhs), rcond=None)[0]
+    fixed = []
+    for i, (near, c) in enumerate(weights):
+        c = c.copy()
+        for k, j in enumerate(near):
+            d = points[j] - points[i]
+            c[k] += w(np.hypot(*d)) * (x[6 * i: 6 * i + 2] + x[6 * i + 2: 6 * i + 6].reshape(2, 2) @ d)
+        fixed.append((near, c))
+    return fixed
+
+
+def centre_errors(points, spacing, volumes, weights):
+    n = len(points)
+    bulk = RHO0 * SOUND ** 2
+    lame = bulk - 2 * SHEAR / 3
+    hooke = np.array([[lame + 2 * SHEAR, lame, 0], [lame, lame + 2 * SHEAR, 0], [0, 0, SHEAR]])
+    strain = np.zeros((3 * n, 2 * n))    # eps_xx, eps_yy, 2 eps_xy from u
+    for i, (near, c) in enumerate(weights):
+        for k, j in enumerate(near):
+            for column, sign in ((2 * j, 1.0), (2 * i, -1.0)):
+                v = sign * volumes[j]
+                strain[3 * i, column] += v * c[k, 0]
+                strain[3 * i + 1, column + 1] += v * c[k, 1]
+                strain[3 * i + 2, column] += v * c[k, 1]
+                strain[3 * i + 2, column + 1] += v * c[k, 0]
+    stiffness = sum(volumes[i] * strain[3 * i: 3 * i + 3].T @ hooke @ strain[3 * i: 3 * i + 3] for i in range(n))
+    load = np.zeros(2 * n)
+    order = np.argsort(points[:, 1])
+    for top, bottom in zip(order[-2:], order[:2]):
+        load[2 * top + 1] -= 0.5
+        load[2 * bottom + 1] += 0.5
+    u = np.linalg.lstsq(stiffness, load, rcond=None)[0]
+    stress = (strain @ u).reshape(n, 3) @ hooke.T
+    alpha = math.atan2(abs(points[order[-1], 0]), points[order[-1], 1])
+    scale = 2.0 / (math.pi * 2 * RADIUS)
+    exact = np.array([scale * math.cos(3 * alpha), -scale * (2 * math.cos(alpha) + math.cos(3 * alpha))])
+    radius = np.hypot(points[:, 0], points[:, 1])
+    ring = np.where(np.abs(radius - spacing) < 0.1 * spacing)[0]
+    return stress[np.argmin(radius), :2] / exact - 1, stress[ring, :2].mean(axis=0) / exact - 1
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--particles", type=int, nargs="+", default=[61, 91, 127])
+    parser.add_argument("--plain", action="store_true", help="the plain rings, turned (not --poles)")
+    parser.add_argument("--volumes", choices=["equal", "annulus"], default="equal")
+    parser.add_argument("--hexagonal-core", type=int, default=0, metavar="K")
+    parser.add_argument("--uniform-stress", action="store_true")
+    args = parser.parse_args(argv)
+    print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)")
+    for n in args.particles:
+        rings = round((math.sqrt(9 + 12 * (n - 1)) - 3) / 6)
+        points, spacing = ring_disk(rings, not args.plain, args.hexagonal_core)
+        volumes = np.full(len(points), math.pi * RADIUS ** 2 / len(points))
+        if args.volumes == "annulus":
+            volumes = np.full(len(points), math.pi * spacing ** 2 / 3)
+            volumes[0] = math.pi * spacing ** 2 / 4
+        h = 1.5 * spacing
+        weights = corrected_weights(points, volumes, h)
+        if args.uniform_stress:
+            weights = uniform_stress_weights(points, volumes, h, weights)
+        centre, ring = centre_errors(points, spacing, volumes, weights)
+        print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  {100 * ring[1]:+7.1f}%")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
