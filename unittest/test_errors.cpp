@@ -64,6 +64,11 @@ TEST(BadInput, PairStyleKeywords)
     expect_error(setup, "pair_style sphgran/elastic gradient quadratic",
                  "gradient quadratic fits the reference configuration: it needs 'lagrangian "
                  "total'");
+    // a repeated pair_style starts from the defaults: lagrangian total is gone
+    auto repeated = setup;
+    repeated.push_back("pair_style sphgran/elastic lagrangian total");
+    expect_error(repeated, "pair_style sphgran/elastic gradient quadratic",
+                 "gradient quadratic fits the reference configuration");
 }
 
 TEST(BadInput, PairCoeff)

@@ -190,7 +190,17 @@ PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
   one_coeff = 0;
   comm_forward = std::max((int) NSTRESS, (int) NREFERENCE);
   comm_reverse = NGRADIENT;
+  set_default_settings();
+  fit_ready = false;
+}
 
+/* ----------------------------------------------------------------------
+   the settings' defaults; each pair_style command starts from them (LAMMPS
+   calls settings() again on the same instance when the style is repeated)
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::set_default_settings()
+{
   viscosity_flag = 1;
   viscosity_alpha = viscosity_beta = 1.0;
   artificial_stress_flag = 1;
@@ -203,7 +213,6 @@ PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
   artificial_stress_work_flag = 1;
   total_lagrangian_flag = 0;
   quadratic_gradient_flag = 0;
-  fit_ready = false;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -252,6 +261,7 @@ void PairSPHGranElastic::allocate()
 
 void PairSPHGranElastic::settings(int narg, char **arg)
 {
+  set_default_settings();
   int iarg = 0;
   bool momentum_given = false, artificial_stress_given = false, xsph_given = false;
   // a keyword followed by 'off' or by its numbers; returns the words used

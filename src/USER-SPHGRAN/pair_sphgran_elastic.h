@@ -178,6 +178,7 @@ class PairSPHGranElastic : public Pair {
   int ntypes_plus_one;    // row length of the flattened per-type-pair tables
 
   void allocate();
+  void set_default_settings();
   void grow_scratch();
   template <bool ARTIFICIAL_CORRECTION, bool TOTAL, bool QUADRATIC> void compute_gradients();
   void compute_colour();
