@@ -61,7 +61,8 @@ enum {
   ART_CORR_XX,    // the artificial stress's correction matrix (momentum corrected)
   ART_CORR_XY,
   ART_CORR_YY,
-  DEF_XX,    // lagrangian total: sum V0_j (u_j - u_i) (x) grad_0 W_ij, u = x - X, row by row
+  DEF_XX,    // lagrangian total only (the updated form's records end here):
+             // sum V0_j (u_j - u_i) (x) grad_0 W_ij, u = x - X, row by row
   DEF_XY,
   DEF_YX,
   DEF_YY,
@@ -82,6 +83,7 @@ enum {
   REF_FIT,
   NREFERENCE = REF_FIT + QUADRATIC_FIT
 };
+constexpr int NGRADIENT_UPDATED = DEF_XX;
 static_assert(QUADRATIC_MOMENTS <= NGRADIENT, "the fit's moments are summed in gradient_sums");
 const char *const reference_fix_id = "SPHGRAN_REFERENCE";
 
@@ -181,9 +183,10 @@ double *material_field(Material &m, int index)
 
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
-    spacing(nullptr), nmax(0), gradient_sums(nullptr), stress_terms(nullptr), particles(nullptr),
-    fix_reference(nullptr), reference_pairs(-1), reference_natoms(0), comm_stage(STAGE_GRADIENTS),
-    state_dt(0.0), colour_flag(0), colour(nullptr), ntypes_plus_one(0)
+    spacing(nullptr), nmax(0), gradient_sums(nullptr), gradient_stride(NGRADIENT),
+    stress_terms(nullptr), particles(nullptr), fix_reference(nullptr), reference_pairs(-1),
+    reference_natoms(0), comm_stage(STAGE_GRADIENTS), state_dt(0.0), colour_flag(0),
+    colour(nullptr), ntypes_plus_one(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -529,6 +532,8 @@ void PairSPHGranElastic::init_style()
   // pass 1 takes the half-step velocities of ghosts
   comm->ghost_velocity = 1;
   set_reference_density();
+  // the updated form's records end before F's sums
+  gradient_stride = total_lagrangian_flag ? (int) NGRADIENT : NGRADIENT_UPDATED;
   if (total_lagrangian_flag) capture_reference();
   neighbor->add_request(this);
 }
@@ -588,7 +593,7 @@ void PairSPHGranElastic::compute_reference_fit()
   const int newton_pair = force->newton_pair;
   const int nclear = newton_pair ? nlocal + atom->nghost : nlocal;
   const int ntp1 = atom->ntypes + 1;
-  memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
+  memset(gradient_sums, 0, sizeof(double) * gradient_stride * nclear);
   // the basis is scaled by each particle's own h
   auto own_inv_h = [&](int type) {
     return kernels[type * ntp1 + type].inv_h;
@@ -608,12 +613,12 @@ void PairSPHGranElastic::compute_reference_fit()
       const double rsq = dx * dx + dy * dy;
       if (rsq >= cutsq[itype][jtype]) continue;
       const double w = kernels[itype * ntp1 + jtype].value(sqrt(rsq));
-      add_quadratic_moments(gradient_sums + NGRADIENT * i,
+      add_quadratic_moments(gradient_sums + gradient_stride * i,
                             quadratic_basis(dx * inv_h_i, dy * inv_h_i),
                             reference[j][REF_VOLUME] * w);
       if (newton_pair || j < nlocal) {
         const double inv_h_j = own_inv_h(jtype);
-        add_quadratic_moments(gradient_sums + NGRADIENT * j,
+        add_quadratic_moments(gradient_sums + gradient_stride * j,
                               quadratic_basis(-dx * inv_h_j, -dy * inv_h_j),
                               reference[i][REF_VOLUME] * w);
       }
@@ -624,7 +629,7 @@ void PairSPHGranElastic::compute_reference_fit()
     comm->reverse_comm(this);
   }
   for (int i = 0; i < nlocal; i++) {
-    quadratic_fit_rows(gradient_sums + NGRADIENT * i, reference[i] + REF_FIT);
+    quadratic_fit_rows(gradient_sums + gradient_stride * i, reference[i] + REF_FIT);
     reference[i][REF_FITTED] = 1.0;
   }
   comm_stage = STAGE_REFERENCE;
@@ -782,7 +787,8 @@ void PairSPHGranElastic::compute_gradients()
   double **reference = TOTAL ? fix_reference->astore : nullptr;
   bigint reference_pairs_twice = 0;    // a pair with a ghost counts once per rank without newton
 
-  memset(gradient_sums, 0, sizeof(double) * NGRADIENT * nclear);
+  const int stride = gradient_stride;
+  memset(gradient_sums, 0, sizeof(double) * stride * nclear);
   const int nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
     particles[i] = {x[i][0],  x[i][1], v[i][0],     v[i][1], rmass[i] / rho[i],
@@ -930,7 +936,7 @@ void PairSPHGranElastic::compute_gradients()
       }
 
       if (newton_pair || j < nlocal) {
-        double *sj = gradient_sums + NGRADIENT * j;
+        double *sj = gradient_sums + stride * j;
         add2(sj + GRAD_XX, vol_i * grad_x_j);
         add2(sj + GRAD_YX, vol_i * grad_y_j);
         if (!QUADRATIC) {
@@ -947,7 +953,7 @@ void PairSPHGranElastic::compute_gradients()
         }
       }
     }
-    double *sums_i = gradient_sums + NGRADIENT * i;
+    double *sums_i = gradient_sums + stride * i;
     add2(sums_i + GRAD_XX, grad_x_i);
     add2(sums_i + GRAD_YX, grad_y_i);
     add2(sums_i + CORR_XX, corr_x_i);
@@ -1000,13 +1006,13 @@ void PairSPHGranElastic::compute_colour()
       gradient_x += pj.volume * gx;
       gradient_y += pj.volume * gy;
       if (newton_pair || j < nlocal) {
-        double *sj = gradient_sums + NGRADIENT * j;
+        double *sj = gradient_sums + gradient_stride * j;
         sj[COLOUR] += pi.volume * w;
         sj[COLOUR_X] -= pi.volume * gx;
         sj[COLOUR_Y] -= pi.volume * gy;
       }
     }
-    double *si = gradient_sums + NGRADIENT * i;
+    double *si = gradient_sums + gradient_stride * i;
     si[COLOUR] += value;
     si[COLOUR_X] += gradient_x;
     si[COLOUR_Y] += gradient_y;
@@ -1080,7 +1086,7 @@ void PairSPHGranElastic::update_particles()
   double fastest_squared = 0.0;
 
   for (int i = 0; i < nlocal; i++) {
-    double *si = gradient_sums + NGRADIENT * i;
+    double *si = gradient_sums + gradient_stride * i;
     double *ti = stress_terms + NSTRESS * i;
     const Material &mat = materials[type[i]];
 
@@ -1429,7 +1435,7 @@ PairSPHGranElastic::CommRecord PairSPHGranElastic::comm_record() const
 {
   switch (comm_stage) {
     case STAGE_GRADIENTS:
-      return {gradient_sums, NGRADIENT, NGRADIENT};
+      return {gradient_sums, gradient_stride, gradient_stride};
     case STAGE_STRESS:
       return {stress_terms, NSTRESS, NSTRESS};
     case STAGE_DRIFT_VELOCITY:

@@ -135,7 +135,8 @@ class PairSPHGranElastic : public Pair {
 
   // per-atom scratch, grown with atom->nmax
   int nmax;
-  double *gradient_sums;    // pass 1, NGRADIENT per atom, reverse-communicated
+  double *gradient_sums;    // pass 1, gradient_stride per atom, reverse-communicated
+  int gradient_stride;      // the records' length: the total form's are longer
   double *stress_terms;     // pass 2 inputs, NSTRESS per atom, forward-communicated
   Particle *particles;
   // the pairs of the same disk within the kernel support, found in pass 1
