@@ -20,6 +20,7 @@ Variants (each a candidate cure):
   --hexagonal-core K  the inner K rings on the hexagons of a hexagonal
                       lattice (6k particles on the hexagon of radius k dp),
                       the outer ones circles
+  --quadratic         the weights of gradient quadratic (lagrangian total)
   --uniform-stress    the weights corrected, c_ij + W_ij (a_i + M_i D_ji),
                       so that a uniform stress is an equilibrium at every
                       interior particle (sum_j V_j (c_ij - c_ji) = 0) and
@@ -83,6 +84,24 @@ def corrected_weights(points, volumes, h):
         grad = np.array([dw(r[j]) / r[j] for j in near])[:, None] * -d[near]
         b = (volumes[near][:, None] * d[near]).T @ grad
         weights.append((near, (np.linalg.inv(b) @ grad.T).T))
+    return weights
+
+
+def quadratic_weights(points, volumes, h):
+    """gradient quadratic's weights: c_ij = (first two rows of M_i^-1) p W_ij / h"""
+    w, _ = kernel(h)
+    weights = []
+    for xi in points:
+        d = points - xi
+        r = np.hypot(d[:, 0], d[:, 1])
+        near = np.where((r > 0) & (r < 2 * h))[0]
+        scaled = d[near] / h
+        basis = np.stack([scaled[:, 0], scaled[:, 1], scaled[:, 0] ** 2, scaled[:, 0] * scaled[:, 1],
+                          scaled[:, 1] ** 2], axis=1)
+        wij = np.array([w(r[j]) for j in near])
+        moments = (volumes[near][:, None] * wij[:, None] * basis).T @ basis
+        rows = np.linalg.inv(moments)[:2]
+        weights.append((near, (rows @ (basis * wij[:, None]).T).T / h))
     return weights
 
 
@@ -155,12 +174,17 @@ def centre_errors(points, spacing, volumes, weights):
         load[2 * bottom + 1] += 0.5
     u = np.linalg.lstsq(stiffness, load, rcond=None)[0]
     stress = (strain @ u).reshape(n, 3) @ hooke.T
+    # the softest deformations the operator sees, past the 3 rigid motions
+    # (singular values of the strain operator over its largest)
+    singular = np.sort(np.linalg.svd(strain, compute_uv=False))
+    softest = singular[3:6] / singular[-1]
     alpha = math.atan2(abs(points[order[-1], 0]), points[order[-1], 1])
     scale = 2.0 / (math.pi * 2 * RADIUS)
     exact = np.array([scale * math.cos(3 * alpha), -scale * (2 * math.cos(alpha) + math.cos(3 * alpha))])
     radius = np.hypot(points[:, 0], points[:, 1])
     ring = np.where(np.abs(radius - spacing) < 0.1 * spacing)[0]
-    return stress[np.argmin(radius), :2] / exact - 1, stress[ring, :2].mean(axis=0) / exact - 1
+    return (stress[np.argmin(radius), :2] / exact - 1, stress[ring, :2].mean(axis=0) / exact - 1,
+            softest)
 
 
 def main(argv=None):
@@ -169,9 +193,11 @@ def main(argv=None):
     parser.add_argument("--plain", action="store_true", help="the plain rings, turned (not --poles)")
     parser.add_argument("--volumes", choices=["equal", "annulus"], default="equal")
     parser.add_argument("--hexagonal-core", type=int, default=0, metavar="K")
+    parser.add_argument("--quadratic", action="store_true")
     parser.add_argument("--uniform-stress", action="store_true")
     args = parser.parse_args(argv)
-    print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)")
+    print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)"
+          "   softest deformations")
     for n in args.particles:
         rings = round((math.sqrt(9 + 12 * (n - 1)) - 3) / 6)
         points, spacing = ring_disk(rings, not args.plain, args.hexagonal_core)
@@ -180,11 +206,12 @@ def main(argv=None):
             volumes = np.full(len(points), math.pi * spacing ** 2 / 3)
             volumes[0] = math.pi * spacing ** 2 / 4
         h = 1.5 * spacing
-        weights = corrected_weights(points, volumes, h)
+        weights = (quadratic_weights if args.quadratic else corrected_weights)(points, volumes, h)
         if args.uniform_stress:
             weights = uniform_stress_weights(points, volumes, h, weights)
-        centre, ring = centre_errors(points, spacing, volumes, weights)
-        print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  {100 * ring[1]:+7.1f}%")
+        centre, ring, softest = centre_errors(points, spacing, volumes, weights)
+        print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  "
+              f"{100 * ring[1]:+7.1f}%   " + " ".join(f"{v:.4f}" for v in softest))
     return 0
 
 
