@@ -340,15 +340,15 @@ void PairSPHGranElastic::settings(int narg, char **arg)
                  key);
     }
   }
+  if (quadratic_gradient_flag && !total_lagrangian_flag)
+    error->all(FLERR,
+               "Pair style sphgran/elastic: gradient quadratic fits the reference "
+               "configuration: it needs 'lagrangian total'");
   // the total form has no tensile instability to hold back: no artificial
   // stress unless asked for, and then it is an error; nor XSPH, which moves
   // particles off their velocities: the total form reads that as strain
   // (a spinning disk's rim lags and shears, unlike in the updated form,
   // whose strain comes from the velocities alone)
-  if (quadratic_gradient_flag && !total_lagrangian_flag)
-    error->all(FLERR,
-               "Pair style sphgran/elastic: gradient quadratic fits the reference "
-               "configuration: it needs 'lagrangian total'");
   if (total_lagrangian_flag) {
     if (xsph_given && xsph_flag)
       error->all(FLERR,
@@ -1103,7 +1103,7 @@ void PairSPHGranElastic::update_particles()
       if (correction.determinant() > 1.0e-6) inverse_correction = correction.inverse();
       velocity_gradient = velocity_gradient * inverse_correction;
     }
-    // lagrangian total: the sums were Fdot and F (times B0); the density
+    // lagrangian total: the sums were Fdot and F - I (times B0); the density
     // follows from J = det F, rho = m / (J V0)
     Tensor2 deformation_gradient = Tensor2::Identity();
     if (total_lagrangian_flag) {
