@@ -295,6 +295,100 @@ TEST(SignalSpeed, PlaneStrainPWave)
     EXPECT_NEAR(c, 1440.6, 0.5);
 }
 
+// total Lagrangian pieces: F - dt/2 Fdot is F at the step's middle when
+// the positions move linearly over the step, so L F_mid = Fdot; a rigid
+// rotation's L is then skew to second order in the step
+TEST(TotalLagrangian, MidstepVelocityGradient)
+{
+    Tensor2 start, rate;
+    start << 1.01, 0.02, -0.03, 0.98;
+    rate << 0.5, -3.0, 2.0, -0.4;
+    const double dt   = 1e-3;
+    const Tensor2 end = start + dt * rate;
+    const Tensor2 l   = midstep_velocity_gradient(end, rate, dt);
+    EXPECT_LT((l * (start + 0.5 * dt * rate) - rate).norm(), 1e-12);
+    // a rotation at omega = 2 over one step: symmetric part O(omega^3 dt^2)
+    const double omega = 2.0, a0 = 0.3, a1 = a0 + omega * dt;
+    Tensor2 r0, r1;
+    r0 << std::cos(a0), -std::sin(a0), std::sin(a0), std::cos(a0);
+    r1 << std::cos(a1), -std::sin(a1), std::sin(a1), std::cos(a1);
+    const Tensor2 spin = midstep_velocity_gradient(r1, (r1 - r0) / dt, dt);
+    EXPECT_LT((spin + spin.transpose()).norm(), 1e-6);
+    EXPECT_NEAR(spin(1, 0), omega, 1e-6);
+}
+
+// P B0^-1 with P = J sigma F^-T: P F^T = J sigma, symmetric (no couple),
+// and sigma itself for F = I
+TEST(TotalLagrangian, FirstPiolaTermIsCoupleFree)
+{
+    Tensor2 sigma, f, b0;
+    sigma << 3.0e6, 1.0e6, 1.0e6, -2.0e6;
+    f << 1.02, 0.3, -0.1, 0.97;
+    b0 << 1.1, 0.05, 0.05, 0.9;
+    const Tensor2 term = first_piola_term(sigma, f, b0.inverse());
+    const Tensor2 p    = term * b0;
+    const Tensor2 pft  = p * f.transpose();
+    EXPECT_LT((pft - pft.transpose()).norm(), 1e-9 * sigma.norm());
+    EXPECT_LT((pft - f.determinant() * sigma).norm(), 1e-9 * sigma.norm());
+    EXPECT_LT((first_piola_term(sigma, Tensor2::Identity(), Tensor2::Identity()) - sigma).norm(),
+              1e-9 * sigma.norm());
+}
+
+// the quadratic fit: over an irregular one-sided neighbourhood (a particle
+// on a free face) the weights give the exact gradient of a quadratic field;
+// neighbours on one line fall back to the linear fit (exact along the line)
+TEST(TotalLagrangian, QuadraticFitIsExactForQuadraticFields)
+{
+    const double h = 1.0;
+    const CubicSpline2D kernel(h);
+    std::vector<std::pair<double, double>> neighbours;
+    for (int a = -2; a <= 2; a++)
+        for (int b = -2; b <= 0; b++)
+            if ((a || b) && a * a + b * b < 6)
+                neighbours.push_back({0.7 * a + 0.05 * b * b, 0.7 * b + 0.03 * a});
+    auto gradient_of = [&](auto field, const double *rows) {
+        double gx = 0.0, gy = 0.0;
+        for (auto [dx, dy] : neighbours) {
+            double cx, cy;
+            quadratic_gradient_weight(rows, dx / h, dy / h, kernel.value(std::hypot(dx, dy)) / h,
+                                      cx, cy);
+            const double df = field(dx, dy) - field(0.0, 0.0);
+            gx += df * cx; // unit volumes
+            gy += df * cy;
+        }
+        return std::make_pair(gx, gy);
+    };
+    double moments[QUADRATIC_MOMENTS] = {0.0}, rows[QUADRATIC_FIT];
+    for (auto [dx, dy] : neighbours)
+        add_quadratic_moments(moments, quadratic_basis(dx / h, dy / h),
+                              kernel.value(std::hypot(dx, dy)));
+    quadratic_fit_rows(moments, rows);
+    // f = 1 + 2x - 3y + 0.5 x^2 - 1.5 x y + 2 y^2: grad at the origin (2, -3)
+    auto quadratic = [](double x, double y) {
+        return 1.0 + 2.0 * x - 3.0 * y + 0.5 * x * x - 1.5 * x * y + 2.0 * y * y;
+    };
+    const auto [gx, gy] = gradient_of(quadratic, rows);
+    EXPECT_NEAR(gx, 2.0, 1e-12);
+    EXPECT_NEAR(gy, -3.0, 1e-12);
+
+    // collinear neighbours: M is singular, the linear fit along x remains
+    neighbours                     = {{-1.0, 0.0}, {-0.5, 0.0}, {0.6, 0.0}, {1.2, 0.0}};
+    double line[QUADRATIC_MOMENTS] = {0.0};
+    for (auto [dx, dy] : neighbours)
+        add_quadratic_moments(line, quadratic_basis(dx / h, dy / h),
+                              kernel.value(std::hypot(dx, dy)));
+    quadratic_fit_rows(line, rows);
+    for (int c = 2; c < QUADRATIC_BASIS; c++)
+        EXPECT_EQ(rows[c], 0.0);
+    const auto [lx, ly] = gradient_of(
+        [](double x, double) {
+            return 4.0 * x;
+        },
+        rows);
+    EXPECT_NEAR(lx, 4.0, 1e-12);
+    EXPECT_EQ(ly, 0.0);
+}
+
 // ---- contact law (Eq. 36, 40-43) and the cyclic protocol ----
 
 TEST(ContactLaw, DetectionDistanceAndPenaltyParameters)

@@ -155,8 +155,9 @@ inline void add_quadratic_moments(double *moments, const QuadraticBasis &p, doub
 }
 
 // the first two rows of M^-1, row by row; where M cannot be inverted (too
-// few neighbours, or all on a line) the linear fit's rows instead (M's
-// upper-left 2 x 2 block), and zeros for a particle without neighbours
+// few neighbours, or all on a line) the linear fit's rows instead, from the
+// pseudo-inverse of M's upper-left 2 x 2 block (neighbours on a line give
+// the gradient along it and none across; no neighbours, zeros)
 inline void quadratic_fit_rows(const double *moments, double *rows)
 {
   Eigen::Matrix<double, QUADRATIC_BASIS, QUADRATIC_BASIS> m;
@@ -175,13 +176,13 @@ inline void quadratic_fit_rows(const double *moments, double *rows)
     return;
   }
   const Eigen::Matrix2d linear = m.topLeftCorner<2, 2>();
-  if (linear.determinant() > 1.0e-12 * linear.squaredNorm()) {
-    const Eigen::Matrix2d inverse = linear.inverse();
-    rows[0] = inverse(0, 0);
-    rows[1] = inverse(0, 1);
-    rows[QUADRATIC_BASIS] = inverse(1, 0);
-    rows[QUADRATIC_BASIS + 1] = inverse(1, 1);
-  }
+  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix2d> decomposition(linear);
+  decomposition.setThreshold(1.0e-10);
+  const Eigen::Matrix2d inverse = decomposition.pseudoInverse();
+  rows[0] = inverse(0, 0);
+  rows[1] = inverse(0, 1);
+  rows[QUADRATIC_BASIS] = inverse(1, 0);
+  rows[QUADRATIC_BASIS + 1] = inverse(1, 1);
 }
 
 // c_ij = rows P(D) W_ij / h, D = (X_j - X_i) / h
