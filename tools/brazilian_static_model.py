@@ -73,16 +73,22 @@ def kernel(h):
     return w, dw
 
 
-def corrected_weights(points, volumes, h):
-    """per particle: its neighbours and c_ij = B_i^-1 grad_i W_ij"""
-    _, dw = kernel(h)
-    weights = []
+def neighbourhoods(points, h):
+    """per particle: the separations x_j - x_i and distances of its neighbours within 2h"""
     for xi in points:
         d = points - xi
         r = np.hypot(d[:, 0], d[:, 1])
         near = np.where((r > 0) & (r < 2 * h))[0]
-        grad = np.array([dw(r[j]) / r[j] for j in near])[:, None] * -d[near]
-        b = (volumes[near][:, None] * d[near]).T @ grad
+        yield near, d[near], r[near]
+
+
+def corrected_weights(points, volumes, h):
+    """per particle: its neighbours and c_ij = B_i^-1 grad_i W_ij"""
+    _, dw = kernel(h)
+    weights = []
+    for near, d, r in neighbourhoods(points, h):
+        grad = np.array([dw(x) / x for x in r])[:, None] * -d
+        b = (volumes[near][:, None] * d).T @ grad
         weights.append((near, (np.linalg.inv(b) @ grad.T).T))
     return weights
 
@@ -91,14 +97,11 @@ def quadratic_weights(points, volumes, h):
     """gradient quadratic's weights: c_ij = (first two rows of M_i^-1) p W_ij / h"""
     w, _ = kernel(h)
     weights = []
-    for xi in points:
-        d = points - xi
-        r = np.hypot(d[:, 0], d[:, 1])
-        near = np.where((r > 0) & (r < 2 * h))[0]
-        scaled = d[near] / h
+    for near, d, r in neighbourhoods(points, h):
+        scaled = d / h
         basis = np.stack([scaled[:, 0], scaled[:, 1], scaled[:, 0] ** 2, scaled[:, 0] * scaled[:, 1],
                           scaled[:, 1] ** 2], axis=1)
-        wij = np.array([w(r[j]) for j in near])
+        wij = np.array([w(x) for x in r])
         moments = (volumes[near][:, None] * wij[:, None] * basis).T @ basis
         rows = np.linalg.inv(moments)[:2]
         weights.append((near, (rows @ (basis * wij[:, None]).T).T / h))
