@@ -22,11 +22,19 @@ THIN_PLATE_PERIOD = 0.25406  # s, omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), k L
 
 
 def analyse(time, y):
-    # deflection about its mean; upward zero crossings by linear interpolation
+    # deflection about its mean; upward zero crossings by linear interpolation,
+    # or downward ones where two periods hold only one upward crossing (a
+    # period longer than the run's nominal one puts the second beyond it)
     y0 = y - 0.5 * (y.max() + y.min())
-    crossings = [time[i] - y0[i] * (time[i + 1] - time[i]) / (y0[i + 1] - y0[i])
-                 for i in range(len(y0) - 1) if y0[i] < 0.0 <= y0[i + 1]]
-    period = float(np.mean(np.diff(crossings))) if len(crossings) >= 2 else float("nan")
+
+    def crossings(upward):
+        return [time[i] - y0[i] * (time[i + 1] - time[i]) / (y0[i + 1] - y0[i])
+                for i in range(len(y0) - 1)
+                if (y0[i] < 0.0 <= y0[i + 1] if upward else y0[i] >= 0.0 > y0[i + 1])]
+    zeros = crossings(True)
+    if len(zeros) < 2:
+        zeros = crossings(False)
+    period = float(np.mean(np.diff(zeros))) if len(zeros) >= 2 else float("nan")
     peaks = [y[i] for i in range(1, len(y) - 1) if y[i] >= y[i - 1] and y[i] > y[i + 1] and y[i] > 0]
     decay = peaks[-1] / peaks[0] if len(peaks) >= 2 else float("nan")
     return period, decay, len(peaks)

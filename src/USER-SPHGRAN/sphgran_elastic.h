@@ -189,11 +189,11 @@ inline void quadratic_fit_rows(const double *moments, double *rows)
 inline void quadratic_gradient_weight(const double *rows, double dx, double dy, double w_over_h,
                                       double &cx, double &cy)
 {
-  const double p[QUADRATIC_BASIS] = {dx, dy, dx * dx, dx * dy, dy * dy};
+  const QuadraticBasis p = quadratic_basis(dx, dy);
   double sx = 0.0, sy = 0.0;
   for (int c = 0; c < QUADRATIC_BASIS; c++) {
-    sx += rows[c] * p[c];
-    sy += rows[QUADRATIC_BASIS + c] * p[c];
+    sx += rows[c] * p(c);
+    sy += rows[QUADRATIC_BASIS + c] * p(c);
   }
   cx = sx * w_over_h;
   cy = sy * w_over_h;
