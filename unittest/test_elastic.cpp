@@ -81,10 +81,15 @@ TEST(ElasticDisk, RigidTranslationAndRotationStayUnstressed)
 
 namespace {
 
-// the largest deviatoric stress component of a free 61-particle disk set
-// spinning as a rigid body at `rim_speed`, after `steps` steps of 1e-7 s,
-// in units of the centripetal stress rho0 (rim_speed)^2
-double spun_disk_stress(const std::string &pair_options, double rim_speed, int steps)
+// the largest deviatoric stress of a free 61-particle disk set spinning as
+// a rigid body at `rim_speed`, after `steps` steps of 1e-7 s, in units of
+// the centripetal stress rho0 (rim_speed)^2: the shear s_xy's, and that of
+// all three components
+struct SpunStress {
+    double shear, any;
+};
+
+SpunStress spun_disk_stress(const std::string &pair_options, double rim_speed, int steps)
 {
     Lammps lmp;
     lmp.cmds(disk_scene(61, pair_options));
@@ -93,10 +98,11 @@ double spun_disk_stress(const std::string &pair_options, double rim_speed, int s
               "fix int all sphgran/integrate", "variable vx atom -" + std::to_string(omega) + "*y",
               "variable vy atom " + std::to_string(omega) + "*x", "velocity all set v_vx v_vy NULL",
               "run " + std::to_string(steps)});
-    const double s_max =
-        std::max({max_abs(lmp.gather(Lammps::SXX)), max_abs(lmp.gather(Lammps::SYY)),
-                  max_abs(lmp.gather(Lammps::SXY))});
-    return s_max / (RHO0 * rim_speed * rim_speed);
+    const double centripetal = RHO0 * rim_speed * rim_speed,
+                 shear       = max_abs(lmp.gather(Lammps::SXY));
+    const double any =
+        std::max({max_abs(lmp.gather(Lammps::SXX)), max_abs(lmp.gather(Lammps::SYY)), shear});
+    return {shear / centripetal, any / centripetal};
 }
 
 } // namespace
@@ -105,7 +111,7 @@ double spun_disk_stress(const std::string &pair_options, double rim_speed, int s
 // see a spurious shear rate: this is why 'gradient corrected' is the default.
 TEST(ElasticDisk, PlainGradientStressesASpinningDisk)
 {
-    EXPECT_GT(spun_disk_stress("gradient plain", 0.5, 400), 100.0);
+    EXPECT_GT(spun_disk_stress("gradient plain", 0.5, 400).shear, 100.0);
 }
 
 namespace {
@@ -236,7 +242,7 @@ TEST(TotalLagrangian, RotatesUnstressedAndConservesMomentaAndEnergy)
     for (const std::string gradient : {"corrected", "quadratic"}) {
         SCOPED_TRACE(gradient);
         const std::string options = "lagrangian total gradient " + gradient;
-        const double rotated      = spun_disk_stress(options, 2.0, 5000); // 0.33 rad
+        const double rotated      = spun_disk_stress(options, 2.0, 5000).any; // 0.33 rad
         EXPECT_LT(rotated, 10.0);
         ::testing::Test::RecordProperty("rotated_max_deviatoric_over_centripetal_" + gradient,
                                         as_text(rotated));
