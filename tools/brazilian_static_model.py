@@ -25,9 +25,17 @@ Variants (each a candidate cure):
                       so that a uniform stress is an equilibrium at every
                       interior particle (sum_j V_j (c_ij - c_ji) = 0) and
                       the gradient stays exact for linear fields
+  --hourglass ALPHA   hourglass control: a pair stiffness alpha G V_i V_j W_ij / r^2
+                      on the part of the pair's stretch that the gradient at the
+                      particles does not explain, delta_i = e_ij . (u_j - u_i -
+                      (grad u)_i X_ij); --hourglass-order 0: Ganzenmueller's
+                      central force (delta_i + delta_j) / 2 along e_ij, 1: the
+                      energy sum_i sum_j (...) delta_i^2 / 2, 2: the energy with
+                      delta from the quadratic fit's prediction of u_j - u_i
 
 Usage: brazilian_static_model.py [--particles 61 127] [--plain] [--volumes annulus]
                                  [--hexagonal-core 2] [--uniform-stress]
+                                 [--hourglass 5 --hourglass-order 0]
 """
 import argparse
 import math
@@ -93,19 +101,28 @@ def corrected_weights(points, volumes, h):
     return weights
 
 
-def quadratic_weights(points, volumes, h):
-    """gradient quadratic's weights: c_ij = (first two rows of M_i^-1) p W_ij / h"""
+def quadratic_fits(points, volumes, h):
+    """per particle: its neighbours and the MLS fit's five rows (u_x, u_y, u_xx, u_xy, u_yy
+    of a field from its values f_j - f_i)"""
     w, _ = kernel(h)
-    weights = []
+    fits = []
     for near, d, r in neighbourhoods(points, h):
         scaled = d / h
         basis = np.stack([scaled[:, 0], scaled[:, 1], scaled[:, 0] ** 2, scaled[:, 0] * scaled[:, 1],
                           scaled[:, 1] ** 2], axis=1)
         wij = np.array([w(x) for x in r])
         moments = (volumes[near][:, None] * wij[:, None] * basis).T @ basis
-        rows = np.linalg.inv(moments)[:2]
-        weights.append((near, (rows @ (basis * wij[:, None]).T).T / h))
-    return weights
+        rows = np.linalg.inv(moments) @ (basis * (volumes[near] * wij)[:, None]).T
+        # derivatives: divide by h, h^2 (u_xx's coefficient is u_xx h^2 / 2)
+        rows[:2] /= h
+        rows[2:] /= h * h
+        fits.append((near, rows))
+    return fits
+
+
+def quadratic_weights(points, volumes, h):
+    """gradient quadratic's weights: c_ij = (first two rows of M_i^-1) p W_ij / h"""
+    return [(near, (rows[:2] / volumes[near]).T) for near, rows in quadratic_fits(points, volumes, h)]
 
 
 def uniform_stress_weights(points, volumes, h, weights):
@@ -155,7 +172,65 @@ def uniform_stress_weights(points, volumes, h, weights):
     return fixed
 
 
-def centre_errors(points, spacing, volumes, weights):
+def gradient_rows(n, i, near, c, volumes):
+    """(du_x/dx, du_x/dy, du_y/dx, du_y/dy) at i as rows over u"""
+    grad = np.zeros((4, 2 * n))
+    for m, j in enumerate(near):
+        for q in range(2):
+            for p in range(2):
+                grad[2 * q + p, 2 * j + q] += volumes[j] * c[m, p]
+                grad[2 * q + p, 2 * i + q] -= volumes[j] * c[m, p]
+    return grad
+
+
+def discrepancy_row(n, i, j, d, grad):
+    """delta = e . (u_j - u_i - (grad u) d) as a row over u, with e = d / |d|"""
+    e = d / np.hypot(*d)
+    a = np.zeros(2 * n)
+    a[2 * j: 2 * j + 2] += e
+    a[2 * i: 2 * i + 2] -= e
+    return a - sum(e[q] * d[p] * grad[2 * q + p] for q in range(2) for p in range(2))
+
+
+def hourglass_stiffness(points, volumes, weights, h, alpha, order=1):
+    """a pair stiffness alpha G V_i V_j W_ij / r^2 on delta, the part of the
+    pair's stretch that the field's fit at the particles does not explain:
+    order 0, Ganzenmueller's central force (delta_i + delta_j) / 2 along e_ij
+    (a non-symmetric stiffness); 1, the energy sum_i sum_j (...) delta_i^2 / 2;
+    2, the same with delta from the quadratic fit's prediction of u_j - u_i"""
+    w, _ = kernel(h)
+    n = len(points)
+    k = np.zeros((2 * n, 2 * n))
+    grads = [gradient_rows(n, i, near, c, volumes) for i, (near, c) in enumerate(weights)]
+    fits = quadratic_fits(points, volumes, h) if order == 2 else None
+    for i, (near, _) in enumerate(weights):
+        for j in near:
+            d = points[j] - points[i]
+            r = np.hypot(*d)
+            stiffness = alpha * SHEAR * volumes[i] * volumes[j] * w(r) / r ** 2
+            if order == 0:
+                if j > i:    # each pair once: f_i = stiffness mean.u e, -f_i on j
+                    mean = 0.5 * (discrepancy_row(n, i, j, d, grads[i]) + discrepancy_row(n, j, i, -d, grads[j]))
+                    e = d / r
+                    k[2 * i: 2 * i + 2] -= stiffness * np.outer(e, mean)
+                    k[2 * j: 2 * j + 2] += stiffness * np.outer(e, mean)
+                continue
+            if order == 2:
+                # the fit's prediction of u_j - u_i: gradient and half the Hessian along d
+                near_fit, rows = fits[i]
+                predict = np.array([d[0], d[1], d[0] ** 2, d[0] * d[1], d[1] ** 2]) @ rows
+                a = discrepancy_row(n, i, j, d, np.zeros((4, 2 * n)))
+                e = d / r
+                for q in range(2):
+                    a[2 * near_fit + q] -= e[q] * predict
+                    a[2 * i + q] += e[q] * predict.sum()
+            else:
+                a = discrepancy_row(n, i, j, d, grads[i])
+            k += stiffness * np.outer(a, a)
+    return k
+
+
+def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1):
     n = len(points)
     bulk = RHO0 * SOUND ** 2
     lame = bulk - 2 * SHEAR / 3
@@ -170,6 +245,8 @@ def centre_errors(points, spacing, volumes, weights):
                 strain[3 * i + 2, column] += v * c[k, 1]
                 strain[3 * i + 2, column + 1] += v * c[k, 0]
     stiffness = sum(volumes[i] * strain[3 * i: 3 * i + 3].T @ hooke @ strain[3 * i: 3 * i + 3] for i in range(n))
+    if hourglass > 0.0:
+        stiffness += hourglass_stiffness(points, volumes, weights, h, hourglass, hourglass_order)
     load = np.zeros(2 * n)
     order = np.argsort(points[:, 1])
     for top, bottom in zip(order[-2:], order[:2]):
@@ -198,6 +275,8 @@ def main(argv=None):
     parser.add_argument("--hexagonal-core", type=int, default=0, metavar="K")
     parser.add_argument("--quadratic", action="store_true")
     parser.add_argument("--uniform-stress", action="store_true")
+    parser.add_argument("--hourglass", type=float, default=0.0, metavar="ALPHA")
+    parser.add_argument("--hourglass-order", type=int, choices=[0, 1, 2], default=1)
     args = parser.parse_args(argv)
     print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)"
           "   softest deformations")
@@ -212,7 +291,8 @@ def main(argv=None):
         weights = (quadratic_weights if args.quadratic else corrected_weights)(points, volumes, h)
         if args.uniform_stress:
             weights = uniform_stress_weights(points, volumes, h, weights)
-        centre, ring, softest = centre_errors(points, spacing, volumes, weights)
+        centre, ring, softest = centre_errors(points, spacing, volumes, weights, h, args.hourglass,
+                                              args.hourglass_order)
         print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  "
               f"{100 * ring[1]:+7.1f}%   " + " ".join(f"{v:.4f}" for v in softest))
     return 0
