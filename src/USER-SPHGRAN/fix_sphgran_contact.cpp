@@ -688,6 +688,7 @@ bool FixSPHGranContact::reference_colours()
 
 inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, double &fy) const
 {
+  if (!inside_any[i] && !inside_any[j]) return false;    // most pairs: read one byte each
   const auto &pi = pair->particle(i), &pj = pair->particle(j);
   auto coefficient = [this](int atom_index, tagint disk) {
     const double *s = slots[atom_index];
@@ -785,18 +786,23 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
   for (int s = 0; s < nsegments; s++) {
     const int *parents = &segment_atoms[4 * s];
     int a = parents[1];
-    // a point of the segment is no deeper than its ends plus the gap between
-    // the arc and the other outline (s^2 / 2 R_eff, 0.06 d at 61 particles)
-    // and the field's ripple (0.01 d): beyond RIM_SKIP d out, it has no energy
-    if (segment_first[s + 1] == segment_first[s] ||
-        std::max(slots[a][DEEPEST], slots[parents[2]][DEEPEST]) < -RIM_SKIP)
+    // a point of the segment is no deeper than its ends' depths interpolated
+    // to it plus the gap between the arc and the other outline (t (1 - t) L^2
+    // (1/R_a + 1/R_b) / 2, 0.05 d at t = 1/3 with 61 particles) and the field's
+    // ripple (0.01 d): beyond RIM_SKIP d out, it has no energy. An end that
+    // sums no foreign colour (no depth) takes the other end's.
+    double depth_a = slots[a][DEEPEST], depth_b = slots[parents[2]][DEEPEST];
+    if (segment_first[s + 1] == segment_first[s] || std::max(depth_a, depth_b) < -RIM_SKIP)
       continue;
+    if (depth_a == -std::numeric_limits<double>::max()) depth_a = depth_b;
+    if (depth_b == -std::numeric_limits<double>::max()) depth_b = depth_a;
     const auto &pa = pair->particle(a);
     const double d_a = pair->particle_spacing(pa.type);
     const double touching_weight = kernel_of(pa.type, pa.type).value(d_a);
     const int *carriers = &segment_j[segment_first[s]];
     for (int k = 1; k <= model->rim_points; k++) {
       const double t = (double) k / (model->rim_points + 1);
+      if ((1.0 - t) * depth_a + t * depth_b < -RIM_SKIP) continue;
       const auto material = pair->surface_material(a, parents[2], t);
       double beta[4];
       catmull_rom_weights(t, beta);
@@ -1168,6 +1174,7 @@ void FixSPHGranContact::post_force_colour()
   if (first_run) warn_overlapping_disks(deepest_start, deepest_pair);
   comm_mode = 1;
   comm->forward_comm(this, SLOT_COLUMNS);
+  flag_inside_any();
 
   // pass 2: the central pair forces on owned particles
   double ncontacts = 0.0, couple = 0.0;
@@ -1200,6 +1207,13 @@ void FixSPHGranContact::post_force_colour()
   stats[1] = nboundary;
   stats[2] = deepest;
   stats[3] = couple;
+}
+
+void FixSPHGranContact::flag_inside_any()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  inside_any.resize(nall);
+  for (int i = 0; i < nall; i++) inside_any[i] = slots[i][1] != 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -1245,6 +1259,7 @@ const std::vector<FixSPHGranContact::ParticleContact> &FixSPHGranContact::partic
 
 void FixSPHGranContact::record_colour_contacts()
 {
+  flag_inside_any();    // atoms may have come since the last step
   contacts.clear();
   const tagint *tag = atom->tag;
   for (int ii = 0; ii < list->inum; ii++) {

@@ -131,6 +131,8 @@ class FixSPHGranContact : public Fix {
   std::vector<double> reference_colour, reference_slope, reference_diameter;
   SPHGRAN::ColourReference reference_of(tagint disk) const;
   double **slots;
+  std::vector<char> inside_any;    // per atom and ghost: 1 where its slots hold a disk
+  void flag_inside_any();
   double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;
   int comm_mode;
