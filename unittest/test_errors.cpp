@@ -121,6 +121,21 @@ TEST(BadInput, ParticlesWithoutADisk)
     expect_error(scene, "run 0", "1 particles have no molecule ID");
 }
 
+// two particles of a disk at one place (a doubled create_atoms line) are
+// named, not left to turn into NaN at the first kernel gradient
+TEST(BadInput, CoincidentParticles)
+{
+    for (const std::string form : {"", "lagrangian total"}) {
+        auto scene = one_disk(form);
+        scene.push_back("create_atoms 1 single 0 0 0");
+        scene.push_back("set atom 62 mol 1 mass 1e-3");
+        scene.push_back("fix int all sphgran/integrate");
+        expect_error(scene, "run 0",
+                     form.empty() ? "atoms [0-9]+ and [0-9]+ of disk 1 sit at the same position"
+                                  : "sit at the same reference position");
+    }
+}
+
 // lagrangian total needs every pair of a disk's reference configuration in
 // the neighbor list: a particle moved out of its disk (here between two
 // runs) is an error, not a disk that silently lost its bonds

@@ -657,6 +657,23 @@ void PairSPHGranElastic::check_reference_pairs(bigint found)
 }
 
 /* ----------------------------------------------------------------------
+   two particles of one disk within 1e-6 of the kernel support of each
+   other (a doubled create_atoms line; no load gets them there) have no
+   direction between them: the kernel gradient is 0/0 or noise
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::coincident_particles(int i, int j, bool reference_positions)
+{
+  error->one(FLERR,
+             "Pair style sphgran/elastic: atoms {} and {} of disk {} sit at the same {}position "
+             "({:.6g}, {:.6g}; within 1e-6 of the kernel support); check the create_atoms or "
+             "read_data input{}",
+             atom->tag[i], atom->tag[j], atom->molecule[i], reference_positions ? "reference " : "",
+             atom->x[i][0], atom->x[i][1],
+             reference_positions ? " (lagrangian total: the positions of the first run)" : "");
+}
+
+/* ----------------------------------------------------------------------
    particles created with rho = 0 start at their material's reference density
 ------------------------------------------------------------------------- */
 
@@ -850,6 +867,7 @@ void PairSPHGranElastic::compute_gradients()
       const double dy = kyi - (TOTAL ? reference[j][REF_Y] : pj.y);
       const double rsq = dx * dx + dy * dy;
       if (rsq >= cutsq[itype][jtype]) continue;
+      if (rsq < 1.0e-12 * cutsq[itype][jtype]) coincident_particles(i, j, TOTAL);
       if (TOTAL) reference_pairs_twice += (j < nlocal || newton_pair) ? 2 : 1;
       const int pair_index = itype * ntp1 + jtype;
       j_out[npairs + n] = j;
