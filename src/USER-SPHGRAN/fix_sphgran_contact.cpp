@@ -683,31 +683,39 @@ bool FixSPHGranContact::reference_colours()
 
 /* ----------------------------------------------------------------------
    the colour law's force on owned atom i from atom j of another disk, from
-   the coefficients of the last evaluation; false where there is none
+   the coefficients of the last evaluation (c_i: i's in j's disk, c_j: j's
+   in i's; slot_coefficient); false where there is none
 ------------------------------------------------------------------------- */
 
-inline bool FixSPHGranContact::colour_pair_force(int i, int j, double &fx, double &fy) const
+inline double FixSPHGranContact::slot_coefficient(int atom_index, tagint disk) const
 {
-  if (!inside_any[i] && !inside_any[j]) return false;    // most pairs: read one byte each
-  const auto &pi = pair->particle(i), &pj = pair->particle(j);
-  auto coefficient = [this](int atom_index, tagint disk) {
-    const double *s = slots[atom_index];
-    if (s[1] == 0.0) return 0.0;    // inside no disk
-    for (int k = 0; k < NSLOT; k++)
-      if (s[2 * k] == (double) disk) return s[2 * k + 1];
-    return 0.0;
-  };
-  const double c_i = coefficient(i, pj.molecule), c_j = coefficient(j, pi.molecule);
+  if (!inside_any[atom_index]) return 0.0;
+  const double *s = slots[atom_index];
+  for (int k = 0; k < NSLOT; k++)
+    if (s[2 * k] == (double) disk) return s[2 * k + 1];
+  return 0.0;
+}
+
+inline bool FixSPHGranContact::colour_pair_force(int i, int j, double c_i, double c_j, double &fx,
+                                                 double &fy, const double *pass1_dw_over_r) const
+{
   if (c_i == 0.0 && c_j == 0.0) return false;
+  const auto &pi = pair->particle(i), &pj = pair->particle(j);
   // i's energy in B's colour takes B's kernel, j's in A's colour A's
   const double rx = pi.x - pj.x, ry = pi.y - pj.y;
-  const double r = std::sqrt(rx * rx + ry * ry);
   double w, dw_b = 0.0, dw_a = 0.0, scale;
+  auto b_kernel = [&](double r) {    // B's kernel: pass 1's evaluation where there was one
+    if (pass1_dw_over_r)
+      dw_b = *pass1_dw_over_r;
+    else
+      kernel_of(pj.type, pj.type).evaluate(r, w, dw_b);
+  };
   if (pi.type == pj.type) {    // one kernel: one evaluation
-    kernel_of(pi.type, pi.type).evaluate(r, w, dw_b);
+    b_kernel(pass1_dw_over_r ? 0.0 : std::sqrt(rx * rx + ry * ry));
     scale = -(c_i * pj.volume + c_j * pi.volume) * dw_b;
   } else {
-    if (c_i != 0.0) kernel_of(pj.type, pj.type).evaluate(r, w, dw_b);
+    const double r = std::sqrt(rx * rx + ry * ry);
+    if (c_i != 0.0) b_kernel(r);
     if (c_j != 0.0) kernel_of(pi.type, pi.type).evaluate(r, w, dw_a);
     scale = -(c_i * pj.volume * dw_b + c_j * pi.volume * dw_a);
   }
@@ -780,7 +788,25 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) rim_force[i][0] = rim_force[i][1] = 0.0;
-  rim_contacts.clear();
+  rim_point_pass<false>(ncontacts, couple, deepest);
+  comm->reverse_comm(this);
+  double **f = atom->f;
+  for (int i = 0; i < nlocal; i++) {
+    f[i][0] += rim_force[i][0];
+    f[i][1] += rim_force[i][1];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the rim points' pair forces: RECORD false adds them to rim_force (and
+   the virial, counts and couple), RECORD true appends them to contacts as
+   the particle contacts' records, evaluated anew from the step's state
+   (the same numbers) when an output asks for them
+------------------------------------------------------------------------- */
+
+template <bool RECORD>
+void FixSPHGranContact::rim_point_pass(double &ncontacts, double &couple, double &deepest)
+{
   const double share = 1.0 / (model->rim_points + 1);
   const int nsegments = (int) segment_first.size() - 1;
   for (int s = 0; s < nsegments; s++) {
@@ -833,6 +859,12 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
               const double rx = point.x - pj.x, ry = point.y - pj.y;
               const double scale = -c * pj.volume * stage_dw_over_r[p];
               const double fx = scale * rx, fy = scale * ry;    // on the point, along x_point - x_j
+              if (RECORD) {
+                // force on disk_j from disk_i, at the midpoint
+                contacts.push_back({pa.molecule, pj.molecule, -fx, -fy, 0.5 * (point.x + pj.x),
+                                    0.5 * (point.y + pj.y)});
+                continue;
+              }
               rim_force[j][0] -= fx;
               rim_force[j][1] -= fy;
               for (int m = 0; m < 4; m++) {
@@ -845,18 +877,9 @@ void FixSPHGranContact::rim_point_forces(double &ncontacts, double &couple, doub
               }
               ncontacts += 1.0;
               couple += rx * fy - ry * fx;
-              // force on disk_j from disk_i, at the midpoint
-              rim_contacts.push_back({pa.molecule, pj.molecule, -fx, -fy, 0.5 * (point.x + pj.x),
-                                      0.5 * (point.y + pj.y)});
             }
           });
     }
-  }
-  comm->reverse_comm(this);
-  double **f = atom->f;
-  for (int i = 0; i < nlocal; i++) {
-    f[i][0] += rim_force[i][0];
-    f[i][1] += rim_force[i][1];
   }
 }
 
@@ -1133,6 +1156,7 @@ void FixSPHGranContact::post_force_colour()
 
   // pass 1, candidates only: per foreign disk, colour, rate and the nearest
   // particle (whose material enters Eq. 36) become a force coefficient
+  if (foreign_dw_over_r.size() < foreign_j.size()) foreign_dw_over_r.resize(foreign_j.size());
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     for (int k = 0; k < 2 * NSLOT; k++) slots[i][k] = 0.0;
@@ -1144,8 +1168,9 @@ void FixSPHGranContact::post_force_colour()
     const double share = energy_share_of(i);
     const Point point = {pi.x, pi.y, pi.vx, pi.vy};
     int nactive = 0;
+    const int first = foreign_first[ii], count = foreign_first[ii + 1] - first;
     foreign_colours(
-        point, &foreign_j[foreign_first[ii]], foreign_first[ii + 1] - foreign_first[ii],
+        point, &foreign_j[first], count,
         [&](tagint disk, double colour, double rate, int nearest, int, int) {
           const ColourReference ref = reference_of(disk);
           const double depth = colour_penetration(colour, ref, d_i);
@@ -1170,6 +1195,9 @@ void FixSPHGranContact::post_force_colour()
               model->colour_coefficient(traction, material_i,
                                         kernel_of(pi.type, pi.type).value(d_i), 0.5, ref);
         });
+    // pass 2 reads them back (the same numbers as evaluated there)
+    std::copy(stage_dw_over_r.begin(), stage_dw_over_r.begin() + count,
+              foreign_dw_over_r.begin() + first);
   }
   if (first_run) warn_overlapping_disks(deepest_start, deepest_pair);
   comm_mode = 1;
@@ -1181,10 +1209,23 @@ void FixSPHGranContact::post_force_colour()
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int first = foreign_first[ii], end = foreign_first[ii + 1];
+    const bool summed = candidate[i] != 0.0;    // pass 1 evaluated i's kernels
+    const bool inside_i = inside_any[i];
+    const tagint disk_i = pair->particle(i).molecule;
+    tagint run_disk = -1;    // the pairs come sorted by j's disk: i's coefficient per run
+    double c_i = 0.0;
     for (int p = first; p < end; p++) {
-      double fx, fy;
-      if (!colour_pair_force(i, foreign_j[p], fx, fy)) continue;
       const int j = foreign_j[p];
+      if (!inside_i && !inside_any[j]) continue;    // most pairs: one byte each
+      const tagint disk_j = pair->particle(j).molecule;
+      if (disk_j != run_disk) {
+        run_disk = disk_j;
+        c_i = slot_coefficient(i, disk_j);
+      }
+      double fx, fy;
+      if (!colour_pair_force(i, j, c_i, slot_coefficient(j, disk_i), fx, fy,
+                             summed ? &foreign_dw_over_r[p] : nullptr))
+        continue;
       const auto &pi = pair->particle(i), &pj = pair->particle(j);
       const double rx = pi.x - pj.x, ry = pi.y - pj.y;
       f[i][0] += fx;
@@ -1247,7 +1288,10 @@ const std::vector<FixSPHGranContact::ParticleContact> &FixSPHGranContact::partic
 {
   if (model->law == ContactModel::COLOUR && contacts_step != update->ntimestep) {
     record_colour_contacts();
-    contacts.insert(contacts.end(), rim_contacts.begin(), rim_contacts.end());
+    if (model->rim_points > 0) {
+      double unused_count = 0.0, unused_couple = 0.0, unused_depth = 0.0;
+      rim_point_pass<true>(unused_count, unused_couple, unused_depth);
+    }
   }
   return contacts;
 }
@@ -1267,8 +1311,11 @@ void FixSPHGranContact::record_colour_contacts()
     for (int p = foreign_first[ii]; p < foreign_first[ii + 1]; p++) {
       const int j = foreign_j[p];
       double fx, fy;
-      if (tag[i] > tag[j] || !colour_pair_force(i, j, fx, fy)) continue;
       const auto &pi = pair->particle(i), &pj = pair->particle(j);
+      if (tag[i] > tag[j] ||
+          !colour_pair_force(i, j, slot_coefficient(i, pj.molecule),
+                             slot_coefficient(j, pi.molecule), fx, fy, nullptr))
+        continue;
       // force on disk_j from disk_i, at the midpoint
       contacts.push_back(
           {pi.molecule, pj.molecule, -fx, -fy, 0.5 * (pi.x + pj.x), 0.5 * (pi.y + pj.y)});
@@ -1487,5 +1534,5 @@ double FixSPHGranContact::memory_usage()
       (double) (foreign_first.capacity() + foreign_j.capacity() + segment_atoms.capacity() +
                 segment_first.capacity() + segment_j.capacity()) *
       sizeof(int) +
-      (double) (contacts.capacity() + rim_contacts.capacity()) * sizeof(ParticleContact);
+      (double) contacts.capacity() * sizeof(ParticleContact);
 }

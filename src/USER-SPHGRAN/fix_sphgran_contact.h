@@ -135,6 +135,7 @@ class FixSPHGranContact : public Fix {
   void flag_inside_any();
   double *candidate;    // 1 where the particle may be inside another disk before the next build
   std::vector<int> foreign_first, foreign_j;
+  std::vector<double> foreign_dw_over_r;    // per foreign pair of a candidate: pass 1's kernel
   int comm_mode;
   bigint contacts_step;       // the step the colour law's contacts were recorded for
   int foreign_pairs_stale;    // set by init(): the pairs are built at the next post_force
@@ -150,7 +151,6 @@ class FixSPHGranContact : public Fix {
   double **rim_force;     // per atom and ghost: the points' forces, until the reverse comm
   double **rim_normal;    // per atom and ghost, at builds: on the rim (0/1), outward normal
   std::vector<int> segment_atoms, segment_first, segment_j;
-  std::vector<ParticleContact> rim_contacts;
 
   struct Point {
     double x, y, vx, vy;
@@ -160,6 +160,7 @@ class FixSPHGranContact : public Fix {
   void detect_rim();
   void build_rim_segments();
   void rim_point_forces(double &ncontacts, double &couple, double &deepest);
+  template <bool RECORD> void rim_point_pass(double &ncontacts, double &couple, double &deepest);
 
   // outline law (sphgran_contact.h, penetrating_nodes): per segment, the
   // rim particles of each foreign disk it may touch before the next build,
@@ -179,7 +180,11 @@ class FixSPHGranContact : public Fix {
   void post_force_normal();
   void post_force_colour();
   void build_foreign_pairs();
-  bool colour_pair_force(int i, int j, double &fx, double &fy) const;
+  // atom's force coefficient in a disk (0 where it is not inside it)
+  double slot_coefficient(int atom_index, tagint disk) const;
+  // pass1_dw_over_r: B's (dW/dr)/r of the pair from pass 1, or nullptr
+  bool colour_pair_force(int i, int j, double c_i, double c_j, double &fx, double &fy,
+                         const double *pass1_dw_over_r) const;
   void record_colour_contacts();
   bool reference_colours();
   void warn_overlapping_disks(double deepest_start, const tagint *disks);
