@@ -230,12 +230,14 @@ def hourglass_stiffness(points, volumes, weights, h, alpha, order=1):
     return k
 
 
-def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1):
+def elastic_operator(points, volumes, weights):
+    """the strain operator (eps_xx, eps_yy, 2 eps_xy per particle from u), plane-strain
+    Hooke with the EOS bulk modulus and G, and the stiffness sum_i V_i S_i^T C S_i"""
     n = len(points)
     bulk = RHO0 * SOUND ** 2
     lame = bulk - 2 * SHEAR / 3
     hooke = np.array([[lame + 2 * SHEAR, lame, 0], [lame, lame + 2 * SHEAR, 0], [0, 0, SHEAR]])
-    strain = np.zeros((3 * n, 2 * n))    # eps_xx, eps_yy, 2 eps_xy from u
+    strain = np.zeros((3 * n, 2 * n))
     for i, (near, c) in enumerate(weights):
         for k, j in enumerate(near):
             for column, sign in ((2 * j, 1.0), (2 * i, -1.0)):
@@ -245,6 +247,12 @@ def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourg
                 strain[3 * i + 2, column] += v * c[k, 1]
                 strain[3 * i + 2, column + 1] += v * c[k, 0]
     stiffness = sum(volumes[i] * strain[3 * i: 3 * i + 3].T @ hooke @ strain[3 * i: 3 * i + 3] for i in range(n))
+    return strain, hooke, stiffness
+
+
+def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1):
+    n = len(points)
+    strain, hooke, stiffness = elastic_operator(points, volumes, weights)
     if hourglass > 0.0:
         stiffness += hourglass_stiffness(points, volumes, weights, h, hourglass, hourglass_order)
     load = np.zeros(2 * n)
