@@ -314,17 +314,26 @@ TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
 // impact speed and deflect within 5% of frictionless rigid circles with
 // the measured restitution (the criteria of the smooth contact; measured
 // values in doc/fix_sphgran_contact.rst).
+// The same with the B-spline curve (curve bspline), at the outer offsets.
 TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
 {
-    for (int particles : {61, 127})
-        for (double offset : {0.2, 0.4, 0.6}) {
-            const Oblique o = oblique_collision(particles, "outline", offset);
-            EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << particles << " " << offset;
-            EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << particles << " " << offset;
-            EXPECT_LT(o.energy_change, 0.0) << particles << " " << offset;
-            EXPECT_LT(o.rim_speed, 0.03) << particles << " " << offset;
-            EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.05) << particles << " " << offset;
-        }
+    for (const std::string curve : {"", " curve bspline"})
+        for (int particles : {61, 127})
+            for (double offset : {0.2, 0.4, 0.6}) {
+                if (!curve.empty() && offset == 0.4) continue;
+                const Oblique o = oblique_collision(particles, "outline" + curve, offset);
+                const std::string where =
+                    std::to_string(particles) + " " + std::to_string(offset) + curve;
+                EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << where;
+                EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-6) << where;
+                EXPECT_LT(o.energy_change, 0.0) << where;
+                EXPECT_LT(o.rim_speed, 0.03) << where;
+                EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.05) << where;
+                ::testing::Test::RecordProperty("outline_rim_speed_" + std::to_string(particles) +
+                                                    "_" + std::to_string((int)(10 * offset)) +
+                                                    (curve.empty() ? "" : "_bspline"),
+                                                as_text(o.rim_speed));
+            }
 }
 
 namespace {
@@ -362,13 +371,17 @@ RestingPair resting_pair(int particles, double distance, double turn,
 // 0.01 F_n R and F_n within 10% of its mean (measured 0.0055 and 3.2% at
 // most; doc/fix_sphgran_contact.rst). The outline law, whose curve through
 // rim particles on a circle is that circle, at 19 and 37 particles too:
-// torque and |F_t| / F_n below 1e-5, F_n within 1e-4 of its mean.
+// torque and |F_t| / F_n below 1e-5, F_n within 1e-4 of its mean. The
+// outline law's B-spline curve (curve bspline) is a circle only to its
+// ripple: the criteria of rim points, torque below 0.01 F_n R and F_n within
+// 10% (measured in doc/fix_sphgran_contact.rst).
 TEST(Contact, ColourLawRegistrationScan)
 {
-    for (const std::string options : {"", "rim_points 2", "normal outline"})
+    for (const std::string options :
+         {"", "rim_points 2", "normal outline", "normal outline curve bspline"})
         for (int particles : {19, 37, 61, 127}) {
             const bool outline = options == "normal outline";
-            if (particles < 61 && !outline) continue;
+            if (particles < 61 && options.find("normal outline") == std::string::npos) continue;
             const double dp          = ring_spacing(particles, RADIUS);
             const double rim_spacing = 60.0 / outer_ring(particles);
             for (double overlap : {0.05, 0.15}) {
@@ -430,7 +443,8 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
     for (int particles : {19, 37, 61, 91}) {
         const double dp          = ring_spacing(particles, RADIUS);
         const double rim_spacing = 60.0 / outer_ring(particles);
-        for (const std::string options : {"", "rim_points 2", "normal outline"})
+        for (const std::string options :
+             {"", "rim_points 2", "normal outline", "normal outline curve bspline"})
             for (double turn : {0.0, 0.5 * rim_spacing}) {
                 EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, options).fx, 0.0)
                     << particles << " turn " << turn << " " << options;
@@ -445,7 +459,8 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
 // without rim points.
 TEST(Wall, NormalImpactBalancesTheWallImpulse)
 {
-    for (const std::string options : {"", "rim_points 2", "normal outline"}) {
+    for (const std::string options :
+         {"", "rim_points 2", "normal outline", "normal outline curve bspline"}) {
         Lammps lmp;
         lmp.cmds(disk_scene(61, ""));
         const double wall = RADIUS + 0.1e-3;

@@ -199,6 +199,10 @@ TEST(BadInput, ContactWallAndCyclic)
                  "rim_points refines the colour law only");
     expect_error(scene, "fix c all sphgran/contact normal radial",
                  "normal must be 'colour'.*'outline'.*'average' \\(Eq. 41\\) or 'central'");
+    expect_error(scene, "fix c all sphgran/contact curve bspline",
+                 "curve bspline shapes the outline law's curve; use it with normal outline");
+    expect_error(scene, "fix c all sphgran/contact normal outline curve spline",
+                 "curve must be 'circles'.*or 'bspline'");
     // 7-particle disks have no rim segments: the outline law would have gaps
     auto hexagons = disk_scene(7, "");
     hexagons.insert(hexagons.end(),

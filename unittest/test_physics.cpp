@@ -543,6 +543,42 @@ TEST(ContactLaw, CatmullRomRimPointsLieOnTheCircleOfTheRim)
     EXPECT_NEAR(std::atan2(y, x), 0.5 * step, 1e-12); // halfway along the arc, by symmetry
 }
 
+namespace {
+// an outline segment's first and second derivatives in t against finite
+// differences of its points, on an irregular, convex quadruple
+void expect_derivatives_of_an_irregular_segment(bool smoothing)
+{
+    const Vec2 irregular[4] = {{0.0, -1.0}, {1.0, -0.2}, {1.3, 0.8}, {0.9, 1.9}};
+    const SPHGRAN::OutlineSegment segment(irregular, smoothing);
+    for (double t : {0.0, 0.3, 0.7, 1.0}) {
+        const double h = 1e-6;
+        Vec2 p, d1, d2, up, up1, down, down1, unused;
+        segment.evaluate(t, p, d1, d2);
+        segment.evaluate(t + h, up, up1, unused);
+        segment.evaluate(t - h, down, down1, unused);
+        EXPECT_NEAR(d1.x, (up.x - down.x) / (2 * h), 1e-8) << t << " " << smoothing;
+        EXPECT_NEAR(d1.y, (up.y - down.y) / (2 * h), 1e-8) << t << " " << smoothing;
+        EXPECT_NEAR(d2.x, (up1.x - down1.x) / (2 * h), 1e-7) << t << " " << smoothing;
+        EXPECT_NEAR(d2.y, (up1.y - down1.y) / (2 * h), 1e-7) << t << " " << smoothing;
+    }
+}
+
+// a sample's weights sum to 1 and place its point
+void expect_weights_place_the_point(const SPHGRAN::CurveSample &sample, const Vec2 *c, double scale)
+{
+    double sum  = 0.0;
+    Vec2 placed = {0.0, 0.0};
+    for (int m = 0; m < 4; m++) {
+        sum += sample.beta[m];
+        placed.x += sample.beta[m] * c[m].x;
+        placed.y += sample.beta[m] * c[m].y;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-14);
+    EXPECT_NEAR(placed.x, sample.point.x, 1e-14 * scale);
+    EXPECT_NEAR(placed.y, sample.point.y, 1e-14 * scale);
+}
+} // namespace
+
 // The outline law's curve (OutlineSegment): through rim particles on a
 // circle it is that circle, at any spacing and any turn of the particles
 // (point on the circle, tangent along it, to round-off); its derivatives
@@ -573,32 +609,11 @@ TEST(ContactLaw, OutlineCurveThroughRimParticles)
                 EXPECT_NEAR(segment.line_weight(1.0, sample.tangent), speed / (radius * step),
                             1e-13)
                     << rim << " " << t;
-                double sum  = 0.0;
-                Vec2 placed = {0.0, 0.0};
-                for (int m = 0; m < 4; m++) {
-                    sum += sample.beta[m];
-                    placed.x += sample.beta[m] * c[m].x;
-                    placed.y += sample.beta[m] * c[m].y;
-                }
-                EXPECT_NEAR(sum, 1.0, 1e-14);
-                EXPECT_NEAR(placed.x, sample.point.x, 1e-14 * radius);
-                EXPECT_NEAR(placed.y, sample.point.y, 1e-14 * radius);
+                expect_weights_place_the_point(sample, c, radius);
             }
         }
     // derivatives against finite differences on an irregular, convex quadruple
-    const Vec2 irregular[4] = {{0.0, -1.0}, {1.0, -0.2}, {1.3, 0.8}, {0.9, 1.9}};
-    const SPHGRAN::OutlineSegment segment(irregular);
-    for (double t : {0.0, 0.3, 0.7, 1.0}) {
-        const double h = 1e-6;
-        Vec2 p, d1, d2, up, up1, down, down1, unused;
-        segment.evaluate(t, p, d1, d2);
-        segment.evaluate(t + h, up, up1, unused);
-        segment.evaluate(t - h, down, down1, unused);
-        EXPECT_NEAR(d1.x, (up.x - down.x) / (2 * h), 1e-8) << t;
-        EXPECT_NEAR(d1.y, (up.y - down.y) / (2 * h), 1e-8) << t;
-        EXPECT_NEAR(d2.x, (up1.x - down1.x) / (2 * h), 1e-7) << t;
-        EXPECT_NEAR(d2.y, (up1.y - down1.y) / (2 * h), 1e-7) << t;
-    }
+    expect_derivatives_of_an_irregular_segment(false);
     // collinear particles: the line between them
     const Vec2 line[4]              = {{-1.0, 2.0}, {0.0, 2.0}, {1.0, 2.0}, {2.0, 2.0}};
     const SPHGRAN::CurveSample flat = SPHGRAN::outline_sample(SPHGRAN::OutlineSegment(line), 0.4);
@@ -614,6 +629,49 @@ TEST(ContactLaw, OutlineCurveThroughRimParticles)
     EXPECT_NEAR(end_tangent.x * start_tangent.y - end_tangent.y * start_tangent.x, 0.0,
                 1e-14 * dot(end_tangent, start_tangent));
     EXPECT_GT(dot(end_tangent, start_tangent), 0.0);
+}
+
+// The B-spline curve (curve bspline): on rim particles of a circle its
+// points plus their shrink lie on the circle to the curve's ripple (below
+// 1e-4 of the radius from 18 rim particles on), the shrink at a particle is
+// r (1 - cos theta) / 3 and continuous from segment to segment; its weights
+// are the B-spline's (non-negative, sum 1, placing the point), its
+// derivatives agree with finite differences, its line weight integrates to 1
+// over the segment; collinear particles have no shrink.
+TEST(ContactLaw, OutlineBSplineCurve)
+{
+    for (int rim : {12, 18, 24, 36}) {
+        const double step = 2.0 * M_PI / rim, radius = 3.0;
+        std::vector<Vec2> c;
+        for (int m = 0; m < 5; m++)
+            c.push_back(
+                {radius * std::cos(0.3 + (m - 1) * step), radius * std::sin(0.3 + (m - 1) * step)});
+        const SPHGRAN::OutlineSegment segment(c.data(), true), next(c.data() + 1, true);
+        const double shrink = radius * (1.0 - std::cos(step)) / 3.0;
+        EXPECT_NEAR(segment.shrink(0.0), shrink, 1e-14 * radius) << rim;
+        EXPECT_NEAR(segment.shrink(1.0), next.shrink(0.0), 1e-14 * radius) << rim;
+        double line = 0.0;
+        for (int k = 0; k <= 100; k++) {
+            const double t                    = k / 100.0;
+            const SPHGRAN::CurveSample sample = SPHGRAN::outline_sample(segment, t);
+            const double r = std::sqrt(dot(sample.point, sample.point)) + segment.shrink(t);
+            EXPECT_NEAR(r, radius, (rim >= 18 ? 1e-4 : 5e-4) * radius) << rim << " " << t;
+            expect_weights_place_the_point(sample, c.data(), radius);
+            for (int m = 0; m < 4; m++)
+                EXPECT_GE(sample.beta[m], 0.0);
+            // the trapezoidal sum of the line weight over t
+            line +=
+                (k == 0 || k == 100 ? 0.5 : 1.0) * 0.01 * segment.line_weight(1.0, sample.tangent);
+        }
+        EXPECT_NEAR(line, 1.0, 1e-5) << rim;
+    }
+    expect_derivatives_of_an_irregular_segment(true);
+    const Vec2 line[4] = {{-1.0, 2.0}, {0.0, 2.0}, {1.0, 2.0}, {2.0, 2.0}};
+    const SPHGRAN::OutlineSegment flat(line, true);
+    EXPECT_EQ(flat.shrink(0.5), 0.0);
+    const SPHGRAN::CurveSample on_line = SPHGRAN::outline_sample(flat, 0.4);
+    EXPECT_NEAR(on_line.point.x, 0.4, 1e-15);
+    EXPECT_NEAR(on_line.point.y, 2.0, 1e-15);
 }
 
 // The nearest point of a chain on a circle (a 24-particle rim of radius 4):

@@ -113,6 +113,19 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
+    if (strcmp(arg[iarg], "curve") == 0) {
+      if (strcmp(arg[iarg + 1], "circles") == 0)
+        model->smoothing_curve = false;
+      else if (strcmp(arg[iarg + 1], "bspline") == 0)
+        model->smoothing_curve = true;
+      else
+        error->all(FLERR,
+                   "Fix sphgran/contact: curve must be 'circles' (arcs through the rim "
+                   "particles, the default) or 'bspline' (their cubic B-spline), not {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+      continue;
+    }
     if (strcmp(arg[iarg], "rim_points") == 0) {
       model->rim_points = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (model->rim_points < 0 || model->rim_points > 15)
@@ -143,11 +156,15 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix sphgran/contact keyword: {} (expected threshold, critical_angle, "
-                 "area, every, interior, normal, rim_points)",
+                 "area, every, interior, normal, rim_points, curve)",
                  arg[iarg]);
     }
     iarg += 2;
   }
+  if (model->smoothing_curve && model->law != ContactModel::OUTLINE)
+    error->all(FLERR,
+               "Fix sphgran/contact: curve bspline shapes the outline law's curve; use it "
+               "with normal outline");
   if (model->rim_points > 0 && model->law != ContactModel::COLOUR)
     error->all(FLERR,
                "Fix sphgran/contact: rim_points refines the colour law only; use it "
@@ -1014,7 +1031,7 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
     Vec2 curve_a[4];
     for (int m = 0; m < 4; m++)
       curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
-    const OutlineSegment segment_a(curve_a);
+    const OutlineSegment segment_a(curve_a, model->smoothing_curve);
     for (int run = segment_first[s]; run < segment_first[s + 1];) {
       const tagint disk = pair->particle(segment_j[run]).molecule;
       int end = run;
@@ -1027,7 +1044,7 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       Vec2 chain_x[OUTLINE_MAX_CHAIN];
       for (int k = 0; k < length; k++)
         chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
-      const OutlineChain outline_b(chain_x, length);
+      const OutlineChain outline_b(chain_x, length, model->smoothing_curve);
       // a cheap estimate first: the height of a and b over the tangent line
       // of the nearest chain particle (its normal of the last build); the
       // curve departs from that line by less than 0.1 d within half a spacing
@@ -1052,7 +1069,8 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         }
         hint = node.near.first;
         slope = -dot(node.near.outward, node.a.tangent);    // the distance grows along outward
-        return touching - node.near.signed_distance;
+        return touching + segment_a.shrink(t) +
+            outline_b.segment(node.near.first).shrink(node.near.u) - node.near.signed_distance;
       };
       Node scratch;
       double t[OUTLINE_MAX_NODES], w[OUTLINE_MAX_NODES];

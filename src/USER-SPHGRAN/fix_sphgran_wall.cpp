@@ -366,7 +366,8 @@ void FixSPHGranWall::segment_pushes()
     Vec2 curve[4];
     for (int m = 0; m < 4; m++) curve[m] = {x[parents[m]][0], x[parents[m]][1]};
     // the outline law's curve (rim points sit on the Catmull-Rom cubic)
-    const OutlineSegment segment = outline ? OutlineSegment(curve) : OutlineSegment();
+    const OutlineSegment segment = outline ? OutlineSegment(curve, model->smoothing_curve)
+                                           : OutlineSegment();
     for (int k = 0; k < NFACES; k++) {
       if (!active[k]) continue;
       const int axis = k / 2;
@@ -381,7 +382,7 @@ void FixSPHGranWall::segment_pushes()
           CurveSample sample;
           segment.evaluate(tn, sample.point, sample.tangent);
           slope = -(axis == 0 ? sample.tangent.x : sample.tangent.y) * sign;
-          return 0.5 * d0 - height(sample.point);
+          return 0.5 * d0 + segment.shrink(tn) - height(sample.point);
         };
         nnodes = penetrating_nodes(overlap_at, 0.15 * d0, t, w);
       } else if (std::min(height(curve[1]), height(curve[2])) < 0.6 * d0) {
@@ -408,8 +409,8 @@ void FixSPHGranWall::segment_pushes()
         double push;
         if (outline) {
           const double approach = speed[k] * sign - dot(velocity, n_w);
-          const double traction =
-              ContactModel::rigid_traction(material, 0.5 * d0 - height(sample.point), approach);
+          const double traction = ContactModel::rigid_traction(
+              material, 0.5 * d0 + segment.shrink(t[n]) - height(sample.point), approach);
           push = model->outline_node_push(
               traction, material, segment.line_weight(w[n], sample.tangent), touching_kernel, 1.0);
         } else {

@@ -235,8 +235,9 @@ inline double outline_push(double traction, double contact_length, double node_w
 struct ContactModel {
   enum Law { AVERAGE, CENTRAL, COLOUR, OUTLINE };
   Law law = COLOUR;
-  int rim_points = 0;          // colour law: points between neighbouring rim particles
-  double area_factor = 1.0;    // A_i / d_i
+  int rim_points = 0;              // colour law: points between neighbouring rim particles
+  bool smoothing_curve = false;    // outline law: the B-spline curve (curve bspline)
+  double area_factor = 1.0;        // A_i / d_i
 
   // the rim segments carry the contact (rim points or the outline law)
   bool on_segments() const { return law == OUTLINE || (law == COLOUR && rim_points > 0); }
@@ -302,6 +303,26 @@ inline void catmull_rom_weights(double t, double beta[4])
   beta[3] = 0.5 * (-t2 + t3);
 }
 
+// the uniform cubic B-spline's weights of c[0..3] at t between c[1] and c[2],
+// and their first and second derivatives in t: a curve that smooths the rim
+// particles (it passes inside them) with weights that are never negative
+inline void bspline_weights(double t, double beta[4], double first[4], double second[4])
+{
+  const double s = 1.0 - t, t2 = t * t;
+  beta[0] = s * s * s / 6.0;
+  beta[1] = (3.0 * t2 * t - 6.0 * t2 + 4.0) / 6.0;
+  beta[2] = (-3.0 * t2 * t + 3.0 * t2 + 3.0 * t + 1.0) / 6.0;
+  beta[3] = t2 * t / 6.0;
+  first[0] = -0.5 * s * s;
+  first[1] = 1.5 * t2 - 2.0 * t;
+  first[2] = -1.5 * t2 + t + 0.5;
+  first[3] = 0.5 * t2;
+  second[0] = s;
+  second[1] = 3.0 * t - 2.0;
+  second[2] = 1.0 - 3.0 * t;
+  second[3] = t;
+}
+
 // the rim point at t between c[1] and c[2], with its weights
 inline Vec2 catmull_rom_point(const Vec2 c[4], double t, double beta[4])
 {
@@ -346,7 +367,12 @@ inline Vec2 catmull_rom_point(const Vec2 c[4], double t, double beta[4])
 class OutlineSegment {
  public:
   OutlineSegment() = default;
-  explicit OutlineSegment(const Vec2 c[4]) : origin(c[1])
+  // smoothing: the curve is the rim particles' cubic B-spline instead (curve
+  // bspline), whose exact weights spread each point's load over three or
+  // four particles; it passes inside the particles by shrink(t), which the
+  // contact adds to the surface's offset
+  explicit OutlineSegment(const Vec2 c[4], bool smoothing = false) :
+      origin(c[1]), smoothing(smoothing)
   {
     chord = {c[2].x - c[1].x, c[2].y - c[1].y};
     length = std::sqrt(dot(chord, chord));
@@ -362,11 +388,48 @@ class OutlineSegment {
       end_root[arc] = std::sqrt(1.0 - 0.25 * kappa[arc] * kappa[arc] * length * length);
     }
     for (int m = 0; m < 4; m++) relative[m] = {c[m].x - origin.x, c[m].y - origin.y};
+    if (smoothing) {
+      // at a particle the B-spline sits (2 c_m - c_m-1 - c_m+1) / 6 inside it
+      // (r (1 - cos theta) / 3 on a circle): the shrink at the segment's ends,
+      // linear between them, continuous from segment to segment
+      for (int end = 0; end < 2; end++) {
+        const Vec2 &before = relative[end], &at = relative[end + 1], &after = relative[end + 2];
+        const Vec2 tangent = {after.x - before.x, after.y - before.y};
+        const double tangent_length = std::sqrt(dot(tangent, tangent));
+        const Vec2 inward = {(2.0 * at.x - before.x - after.x) / 6.0,
+                             (2.0 * at.y - before.y - after.y) / 6.0};
+        // outward is to the right of a counter-clockwise tangent
+        end_shrink[end] = tangent_length > 0.0
+            ? (inward.x * tangent.y - inward.y * tangent.x) / tangent_length
+            : 0.0;
+      }
+      // the segment's length along the curve (3-point Gauss-Legendre of |x'|)
+      constexpr double node = 0.7745966692414834;
+      const double nodes[3] = {0.5 * (1.0 - node), 0.5, 0.5 * (1.0 + node)};
+      const double gauss[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+      curve_length = 0.0;
+      for (int k = 0; k < 3; k++) {
+        Vec2 point, first;
+        evaluate(nodes[k], point, first);
+        curve_length += gauss[k] * std::sqrt(dot(first, first));
+      }
+    }
+  }
+
+  // how far the curve at t passes inside the rim particles' own outline
+  // (0 for the circles)
+  double shrink(double t) const
+  {
+    return smoothing ? (1.0 - t) * end_shrink[0] + t * end_shrink[1] : 0.0;
   }
 
   // the point at t (0 at c1, 1 at c2), its first and second derivatives in t
   void evaluate(double t, Vec2 &point, Vec2 &first, Vec2 &second) const
   {
+    if (smoothing) {
+      smooth_point(t, point, first, &second);
+      return;
+    }
     double h[2], dh[2], ddh[2];
     for (int arc = 0; arc < 2; arc++) arc_height<true>(arc, t, h[arc], dh[arc], ddh[arc]);
     const double bend = 2.0 * (dh[1] - dh[0]) + (1.0 - t) * ddh[0] + t * ddh[1];
@@ -377,6 +440,10 @@ class OutlineSegment {
   // the point at t and its derivative in t
   void evaluate(double t, Vec2 &point, Vec2 &first) const
   {
+    if (smoothing) {
+      smooth_point(t, point, first, nullptr);
+      return;
+    }
     double h[2], dh[2], unused;
     for (int arc = 0; arc < 2; arc++) arc_height<false>(arc, t, h[arc], dh[arc], unused);
     place(t, h, dh, point, first);
@@ -388,6 +455,11 @@ class OutlineSegment {
   // d the curve's departure from the cubic)
   void weights(double t, const Vec2 &point, double beta[4]) const
   {
+    if (smoothing) {    // the B-spline is linear in the particles: its own weights
+      double first[4], second[4];
+      bspline_weights(t, beta, first, second);
+      return;
+    }
     catmull_rom_weights(t, beta);
     Vec2 mean = {0.0, 0.0}, d = {point.x - origin.x, point.y - origin.y};
     for (int m = 0; m < 4; m++) {
@@ -419,6 +491,7 @@ class OutlineSegment {
   // mean of its two arcs' (exact on a circle).
   double line_weight(double parameter_weight, const Vec2 &tangent) const
   {
+    if (smoothing) return parameter_weight * std::sqrt(dot(tangent, tangent)) / curve_length;
     double arcs = 0.0;
     for (int arc = 0; arc < 2; arc++) {
       const double half_angle_sine = 0.5 * kappa[arc] * length;
@@ -475,6 +548,24 @@ class OutlineSegment {
     }
   }
 
+  void smooth_point(double t, Vec2 &point, Vec2 &first, Vec2 *second) const
+  {
+    double beta[4], d1[4], d2[4];
+    bspline_weights(t, beta, d1, d2);
+    point = origin;
+    first = {0.0, 0.0};
+    Vec2 bend = {0.0, 0.0};
+    for (int m = 0; m < 4; m++) {
+      point.x += beta[m] * relative[m].x;
+      point.y += beta[m] * relative[m].y;
+      first.x += d1[m] * relative[m].x;
+      first.y += d1[m] * relative[m].y;
+      bend.x += d2[m] * relative[m].x;
+      bend.y += d2[m] * relative[m].y;
+    }
+    if (second) *second = bend;
+  }
+
   void place(double t, const double h[2], const double dh[2], Vec2 &point, Vec2 &first) const
   {
     const double height = (1.0 - t) * h[0] + t * h[1];
@@ -486,6 +577,8 @@ class OutlineSegment {
 
   Vec2 origin, chord, normal, relative[4];
   double length, kappa[2], end_root[2];
+  bool smoothing = false;
+  double end_shrink[2] = {0.0, 0.0}, curve_length = 0.0;
 };
 
 // the point of the outline through c[0..3] at t, its derivative in t and
@@ -536,7 +629,8 @@ constexpr int OUTLINE_MAX_CHAIN = 32;
 
 class OutlineChain {
  public:
-  OutlineChain(const Vec2 *points, int count) : x(points), length(count)
+  OutlineChain(const Vec2 *points, int count, bool smoothing = false) :
+      x(points), length(count), smoothing(smoothing)
   {
     for (int k = 0; k < count; k++) built[k] = false;
   }
@@ -544,13 +638,14 @@ class OutlineChain {
   const OutlineSegment &segment(int first) const
   {
     if (!built[first]) {
-      segments[first] = OutlineSegment(x + first);
+      segments[first] = OutlineSegment(x + first, smoothing);
       built[first] = true;
     }
     return segments[first];
   }
   const Vec2 *const x;
   const int length;
+  const bool smoothing;
 
  private:
   mutable OutlineSegment segments[OUTLINE_MAX_CHAIN];
