@@ -735,6 +735,8 @@ TEST(Collision, OneRankAndTwoRanksAgree)
                                  "colour_rim_points");
     // the outline law's forces on ghosts too, and its chains across the ranks
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline"), "outline");
+    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline"),
+                                 "outline_bspline");
 }
 
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing
