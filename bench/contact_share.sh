@@ -2,7 +2,8 @@
 # The contact's share of the step on the dense packing of bench/throughput
 # (392 disks x 61 particles, every disk pressing on six others): in.packing
 # with each contact law (colour-rim2: the colour law with rim_points 2;
-# outline: the outline law) and in.packing-free (SPH alone), interleaved, REPEATS
+# outline: the outline law; outline-bspline: with curve bspline) and
+# in.packing-free (SPH alone), interleaved, REPEATS
 # runs of STEPS steps each on 1 rank; prints the median loop and Modify
 # times (fix sphgran/integrate, plus fix sphgran/contact where present) and
 # the contact's share, (Modify - Modify free) / loop, and the loop time over
@@ -14,7 +15,7 @@ lmp=$(realpath "$1")
 repeats=${2:-3}
 steps=${3:-200}
 cd "$(dirname "$0")/throughput"
-laws=(colour colour-rim2 outline central average free)
+laws=(colour colour-rim2 outline outline-bspline central average free)
 declare -A loops modifies
 for ((r = 0; r < repeats; r++)); do
   for law in "${laws[@]}"; do
@@ -22,6 +23,8 @@ for ((r = 0; r < repeats; r++)); do
       out=$("$lmp" -in in.packing-free -var steps "$steps" -log none)
     elif [ "$law" = colour-rim2 ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal colour -var rim_points 2 -log none)
+    elif [ "$law" = outline-bspline ]; then
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var rim_points "0 curve bspline" -log none)
     else
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal "$law" -log none)
     fi
