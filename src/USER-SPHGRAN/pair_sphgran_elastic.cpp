@@ -659,8 +659,32 @@ void PairSPHGranElastic::check_reference_pairs(bigint found)
 /* ----------------------------------------------------------------------
    two particles of one disk within 1e-6 of the kernel support of each
    other (a doubled create_atoms line; no load gets them there) have no
-   direction between them: the kernel gradient is 0/0 or noise
+   direction between them: the kernel gradient is 0/0 or noise. Checked at
+   each neighbor build (in the reference configuration with lagrangian
+   total); between builds a collapse shows as a runaway instead.
 ------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::check_coincident_particles()
+{
+  double **x = atom->x;
+  double **reference = total_lagrangian_flag ? fix_reference->astore : nullptr;
+  const tagint *molecule = atom->molecule;
+  const int *type = atom->type;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const double xi = reference ? reference[i][REF_X] : x[i][0];
+    const double yi = reference ? reference[i][REF_Y] : x[i][1];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (molecule[j] != molecule[i]) continue;
+      const double dx = xi - (reference ? reference[j][REF_X] : x[j][0]);
+      const double dy = yi - (reference ? reference[j][REF_Y] : x[j][1]);
+      if (dx * dx + dy * dy < 1.0e-12 * cutsq[type[i]][type[j]])
+        coincident_particles(i, j, reference != nullptr);
+    }
+  }
+}
 
 void PairSPHGranElastic::coincident_particles(int i, int j, bool reference_positions)
 {
@@ -749,6 +773,7 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_scratch();
+  if (neighbor->ago == 0) check_coincident_particles();
 
   if (quadratic_gradient_flag) {
     if (!fit_ready) compute_reference_fit();
@@ -867,7 +892,6 @@ void PairSPHGranElastic::compute_gradients()
       const double dy = kyi - (TOTAL ? reference[j][REF_Y] : pj.y);
       const double rsq = dx * dx + dy * dy;
       if (rsq >= cutsq[itype][jtype]) continue;
-      if (rsq < 1.0e-12 * cutsq[itype][jtype]) coincident_particles(i, j, TOTAL);
       if (TOTAL) reference_pairs_twice += (j < nlocal || newton_pair) ? 2 : 1;
       const int pair_index = itype * ntp1 + jtype;
       j_out[npairs + n] = j;

@@ -164,6 +164,7 @@ class PairSPHGranElastic : public Pair {
   bool fit_ready;    // the quadratic fit of every atom is in fix_reference
   void compute_reference_fit();
   void check_reference_pairs(bigint found);
+  void check_coincident_particles();
   [[gnu::cold]] void coincident_particles(int i, int j, bool reference_positions);
 
   int comm_stage;
