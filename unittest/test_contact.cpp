@@ -742,13 +742,16 @@ TEST(Collision, OneRankAndTwoRanksAgree)
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing
 // (the bidisperse packings): each disk's colour is taken with its own
 // kernel and the touching point with the other's particle diameter; the
-// outline law at 37 and 61 particles.
+// outline law at 37 and 61 particles, and its B-spline curve (each disk's
+// shrink its own).
 TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
 {
     const double ratio = 1.4;
-    for (const std::string options : {"", "normal outline", "normal outline P61"})
+    for (const std::string options :
+         {"", "normal outline", "normal outline P61", "normal outline curve bspline"})
         for (double turn : {0.0, 10.0}) {
-            const int particles = options == "normal outline P61" ? 61 : 37;
+            const bool p61      = options == "normal outline P61";
+            const int particles = p61 ? 61 : 37;
             const double dp     = ring_spacing(particles, RADIUS);
             const std::string disk =
                 source_dir() + "/examples/disks/disk" + std::to_string(particles);
@@ -769,7 +772,8 @@ TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
                          std::to_string(1.5 * ratio * dp) + " dp " + std::to_string(ratio * dp),
                      "neighbor " + std::to_string(0.3 * dp) + " bin",
                      "fix int all sphgran/integrate",
-                     "fix contact all sphgran/contact " + options.substr(0, 14), "run 0"});
+                     "fix contact all sphgran/contact " + (p61 ? options.substr(0, 14) : options),
+                     "run 0"});
                 const double fx = lmp.equal("fcm(b,x)");
                 if (gap > 0.0)
                     EXPECT_EQ(fx, 0.0) << "turn " << turn << " " << options;

@@ -1069,8 +1069,18 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         }
         hint = node.near.first;
         slope = -dot(node.near.outward, node.a.tangent);    // the distance grows along outward
-        return touching + segment_a.shrink(t) +
-            outline_b.segment(node.near.first).shrink(node.near.u) - node.near.signed_distance;
+        const OutlineSegment &segment_b = outline_b.segment(node.near.first);
+        if (model->smoothing_curve) {
+          // the shrinks' change along t: A's directly, B's through the
+          // parameter of the nearest point (fixed where it is B's particle)
+          const double speed_b = dot(node.near.tangent, node.near.tangent);
+          const double du_dt = node.near.u > 0.0 && node.near.u < 1.0 && speed_b > 0.0
+              ? dot(node.a.tangent, node.near.tangent) / speed_b
+              : 0.0;
+          slope += segment_a.shrink_slope() + segment_b.shrink_slope() * du_dt;
+        }
+        return touching + segment_a.shrink(t) + segment_b.shrink(node.near.u) -
+            node.near.signed_distance;
       };
       Node scratch;
       double t[OUTLINE_MAX_NODES], w[OUTLINE_MAX_NODES];

@@ -382,6 +382,7 @@ void FixSPHGranWall::segment_pushes()
           CurveSample sample;
           segment.evaluate(tn, sample.point, sample.tangent);
           slope = -(axis == 0 ? sample.tangent.x : sample.tangent.y) * sign;
+          if (model->smoothing_curve) slope += segment.shrink_slope();
           return 0.5 * d0 + segment.shrink(tn) - height(sample.point);
         };
         nnodes = penetrating_nodes(overlap_at, 0.15 * d0, t, w);

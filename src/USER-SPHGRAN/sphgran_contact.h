@@ -422,6 +422,9 @@ class OutlineSegment {
   {
     return smoothing ? (1.0 - t) * end_shrink[0] + t * end_shrink[1] : 0.0;
   }
+  // its derivative in t (an overlap's slope includes it: the ends of an
+  // overlapping part are found by Newton's method on the overlap)
+  double shrink_slope() const { return smoothing ? end_shrink[1] - end_shrink[0] : 0.0; }
 
   // the point at t (0 at c1, 1 at c2), its first and second derivatives in t
   void evaluate(double t, Vec2 &point, Vec2 &first, Vec2 &second) const
@@ -676,7 +679,7 @@ inline int nearest_chain_particle(const Vec2 &p, const Vec2 *chain, int length)
 }
 
 struct ChainPoint {
-  Vec2 q, outward;
+  Vec2 q, outward, tangent;    // tangent: the curve's derivative in u at q
   double beta[4];
   double signed_distance = 0.0,
          u = -1.0;    // u: q's parameter on its segment (first + 1, first + 2)
@@ -713,7 +716,7 @@ inline bool nearest_on_chain(const Vec2 &p, const OutlineChain &outline, ChainPo
   }
   const OutlineSegment &segment = outline.segment(first);
   out.u = std::min(std::max(u, 0.0), 1.0);
-  Vec2 tangent;
+  Vec2 &tangent = out.tangent;
   segment.evaluate(out.u, out.q, tangent);
   if (with_weights) segment.weights(out.u, out.q, out.beta);
   out.first = first;
