@@ -32,10 +32,18 @@ Variants (each a candidate cure):
                       central force (delta_i + delta_j) / 2 along e_ij, 1: the
                       energy sum_i sum_j (...) delta_i^2 / 2, 2: the energy with
                       delta from the quadratic fit's prediction of u_j - u_i
+  --spread DEGREES    the load spread over the rim particles within DEGREES of
+                      each pole (weights cos^2), against the closed form of
+                      that load (a superposition of two-point loads)
+  --ring-modes        per ring: the radial displacement's mean and cos 2 theta
+                      parts, and the tangential one's sin 2 theta part, over
+                      r and over the closed form's centre strain (a linear
+                      field reads 1 on every ring): where the operator departs
 
 Usage: brazilian_static_model.py [--particles 61 127] [--plain] [--volumes annulus]
                                  [--hexagonal-core 2] [--uniform-stress]
-                                 [--hourglass 5 --hourglass-order 0]
+                                 [--hourglass 5 --hourglass-order 0] [--spread 30]
+                                 [--ring-modes]
 """
 import argparse
 import math
@@ -250,29 +258,69 @@ def elastic_operator(points, volumes, weights):
     return strain, hooke, stiffness
 
 
-def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1):
+def pole_loads(points, spacing, rings, spread):
+    """vertical forces summing to 1 on the rim particles within `spread` degrees
+    of each pole, weights cos^2(pi a / 2 spread) of the angle a from the pole
+    (0: the two particles at each pole, F/2 each), and the closed form of the
+    centre stresses for that load over F / (pi D): the sum over the loaded
+    particles of their share times (2 cos 3a, -2 (2 cos a + cos 3a))"""
+    n = len(points)
+    radius = np.hypot(points[:, 0], points[:, 1])
+    from_pole = np.arctan2(np.abs(points[:, 0]), np.abs(points[:, 1]))
+    rim = radius > radius.max() - 0.1 * spacing
+    if spread > 0.0:
+        share = np.where(rim & (from_pole < math.radians(spread)),
+                         np.cos(0.5 * math.pi * from_pole / math.radians(spread)) ** 2, 0.0)
+    else:
+        share = np.where(rim & (from_pole < math.radians(30.0 / rings) + 1e-9), 1.0, 0.0)
+    top = points[:, 1] > 0
+    share = np.where(top, share / share[top].sum(), share / share[~top].sum())
+    load = np.zeros(2 * n)
+    load[1::2] = np.where(top, -share, share)
+    a = from_pole[top]
+    closed = np.array([(share[top] * 2 * np.cos(3 * a)).sum(),
+                       (share[top] * -2 * (2 * np.cos(a) + np.cos(3 * a))).sum()])
+    return load, closed / (math.pi * 2 * RADIUS)
+
+
+def ring_modes(points, spacing, rings, u, hooke, exact):
+    """per ring k: its mean radial displacement and the cos 2 theta parts of
+    the radial and tangential ones, each over k dp and over what the closed
+    form's centre strain gives (a linear field reads 1 on every ring)"""
+    strain = np.linalg.solve(hooke[:2, :2], exact)
+    mean, shear = 0.5 * (strain[0] + strain[1]), 0.5 * (strain[0] - strain[1])
+    radius = np.hypot(points[:, 0], points[:, 1])
+    theta = np.arctan2(points[:, 1], points[:, 0])
+    u = u.reshape(-1, 2)
+    u_r = u[:, 0] * np.cos(theta) + u[:, 1] * np.sin(theta)
+    u_t = -u[:, 0] * np.sin(theta) + u[:, 1] * np.cos(theta)
+    rows = []
+    for k in range(1, rings + 1):
+        ring = np.abs(radius - k * spacing) < 0.1 * spacing
+        r = k * spacing
+        rows.append((k, u_r[ring].mean() / (r * mean),
+                     2 * (u_r[ring] * np.cos(2 * theta[ring])).mean() / (r * shear),
+                     -2 * (u_t[ring] * np.sin(2 * theta[ring])).mean() / (r * shear)))
+    return rows
+
+
+def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1,
+                  rings=0, spread=0.0, modes=False):
     n = len(points)
     strain, hooke, stiffness = elastic_operator(points, volumes, weights)
     if hourglass > 0.0:
         stiffness += hourglass_stiffness(points, volumes, weights, h, hourglass, hourglass_order)
-    load = np.zeros(2 * n)
-    order = np.argsort(points[:, 1])
-    for top, bottom in zip(order[-2:], order[:2]):
-        load[2 * top + 1] -= 0.5
-        load[2 * bottom + 1] += 0.5
+    load, exact = pole_loads(points, spacing, rings, spread)
     u = np.linalg.lstsq(stiffness, load, rcond=None)[0]
     stress = (strain @ u).reshape(n, 3) @ hooke.T
     # the softest deformations the operator sees, past the 3 rigid motions
     # (singular values of the strain operator over its largest)
     singular = np.sort(np.linalg.svd(strain, compute_uv=False))
     softest = singular[3:6] / singular[-1]
-    alpha = math.atan2(abs(points[order[-1], 0]), points[order[-1], 1])
-    scale = 2.0 / (math.pi * 2 * RADIUS)
-    exact = np.array([scale * math.cos(3 * alpha), -scale * (2 * math.cos(alpha) + math.cos(3 * alpha))])
     radius = np.hypot(points[:, 0], points[:, 1])
     ring = np.where(np.abs(radius - spacing) < 0.1 * spacing)[0]
     return (stress[np.argmin(radius), :2] / exact - 1, stress[ring, :2].mean(axis=0) / exact - 1,
-            softest)
+            softest, ring_modes(points, spacing, rings, u, hooke, exact) if modes else [])
 
 
 def main(argv=None):
@@ -285,6 +333,8 @@ def main(argv=None):
     parser.add_argument("--uniform-stress", action="store_true")
     parser.add_argument("--hourglass", type=float, default=0.0, metavar="ALPHA")
     parser.add_argument("--hourglass-order", type=int, choices=[0, 1, 2], default=1)
+    parser.add_argument("--spread", type=float, default=0.0, metavar="DEGREES")
+    parser.add_argument("--ring-modes", action="store_true")
     args = parser.parse_args(argv)
     print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)"
           "   softest deformations")
@@ -299,10 +349,14 @@ def main(argv=None):
         weights = (quadratic_weights if args.quadratic else corrected_weights)(points, volumes, h)
         if args.uniform_stress:
             weights = uniform_stress_weights(points, volumes, h, weights)
-        centre, ring, softest = centre_errors(points, spacing, volumes, weights, h, args.hourglass,
-                                              args.hourglass_order)
+        centre, ring, softest, modes = centre_errors(points, spacing, volumes, weights, h, args.hourglass,
+                                                     args.hourglass_order, rings, args.spread,
+                                                     args.ring_modes)
         print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  "
               f"{100 * ring[1]:+7.1f}%   " + " ".join(f"{v:.4f}" for v in softest))
+        for k, breathing, radial, tangential in modes:
+            print(f"           ring {k}: u_r mean {breathing:+.2f}, u_r cos 2theta {radial:+.2f}, "
+                  f"u_t sin 2theta {tangential:+.2f} (of the closed form's centre strain)")
     return 0
 
 
