@@ -41,6 +41,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <optional>
 #include <utility>
 
 using namespace LAMMPS_NS;
@@ -1031,7 +1032,9 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
     Vec2 curve_a[4];
     for (int m = 0; m < 4; m++)
       curve_a[m] = {pair->particle(parents[m]).x, pair->particle(parents[m]).y};
-    const OutlineSegment segment_a(curve_a, model->smoothing_curve);
+    // built when a disk first passes the cheap estimate below (most segments
+    // near another disk's rim do not)
+    std::optional<OutlineSegment> built_a;
     for (int run = segment_first[s]; run < segment_first[s + 1];) {
       const tagint disk = pair->particle(segment_j[run]).molecule;
       int end = run;
@@ -1056,6 +1059,8 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       if (std::min(height_of(curve_a[1]), height_of(curve_a[2])) >
           touching + (RIM_SKIP + 0.1) * d_a)
         continue;
+      if (!built_a) built_a.emplace(curve_a, model->smoothing_curve);
+      const OutlineSegment &segment_a = *built_a;
       // the overlap of the point at t with the chain's curve, and the node's geometry
       int hint = -1;
       // (the particles' weights only where a node's force is applied)
