@@ -33,4 +33,16 @@ cd "$work"
 for f in force_chains coordination pressure force_pdf; do test -s "figures/$f.png"; done
 /usr/bin/python3 "$top/tools/animate_cycle.py" jamming figures/cycle.gif
 test -s figures/cycle.gif
-echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures, an animation of $frames frames"
+# the deck's material_options reach the pair style: a material with 9 times
+# lead's sound speed puts the scene's step above the stable limit
+mkdir -p "$work/stiff" && cd "$work/stiff"
+stage_decks jamming in.jamming scene.include protocol.include
+cp "$work/jamming/disks.100.mono.include" .
+if "$lmp" -in in.jamming "${fast[@]}" -var material_options "c 11000" -log log.lammps -screen none; then
+  echo "smoke_jamming: a stiffer material ran at lead's time step" >&2
+  exit 1
+fi
+grep -q "^ERROR: Fix sphgran/integrate: time step .* is above the stable limit" log.lammps ||
+  { echo "smoke_jamming: no stable-limit ERROR for a stiffer material" >&2; exit 1; }
+
+echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures, an animation of $frames frames, a stiffer material refused"
