@@ -35,6 +35,7 @@ Variants (each a candidate cure):
   --spread DEGREES    the load spread over the rim particles within DEGREES of
                       each pole (weights cos^2), against the closed form of
                       that load (a superposition of two-point loads)
+  --h-ratio H_OVER_DP the smoothing length over the spacing (1.5, the decks')
   --ring-modes        per ring: the radial displacement's mean and cos 2 theta
                       parts, and the tangential one's sin 2 theta part, over
                       r and over the closed form's centre strain (a linear
@@ -335,6 +336,7 @@ def main(argv=None):
     parser.add_argument("--hourglass-order", type=int, choices=[0, 1, 2], default=1)
     parser.add_argument("--spread", type=float, default=0.0, metavar="DEGREES")
     parser.add_argument("--ring-modes", action="store_true")
+    parser.add_argument("--h-ratio", type=float, default=1.5, metavar="H_OVER_DP")
     args = parser.parse_args(argv)
     print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)"
           "   softest deformations")
@@ -345,7 +347,7 @@ def main(argv=None):
         if args.volumes == "annulus":
             volumes = np.full(len(points), math.pi * spacing ** 2 / 3)
             volumes[0] = math.pi * spacing ** 2 / 4
-        h = 1.5 * spacing
+        h = args.h_ratio * spacing
         weights = (quadratic_weights if args.quadratic else corrected_weights)(points, volumes, h)
         if args.uniform_stress:
             weights = uniform_stress_weights(points, volumes, h, weights)
