@@ -16,15 +16,16 @@ stage_decks() {
   done
 }
 
-# calibrate_twin LMP P SPEED NORMAL RIM_POINTS MOMENTUM [calibrate_dem.py options]:
+# calibrate_twin LMP P SPEED NORMAL RIM_POINTS MOMENTUM CURVE [calibrate_dem.py options]:
 # in the jamming-dem run folder, the stiffnesses (columns of one and two SPH
 # disks) and the restitution (a bounce at SPEED) of the DEM twin for disks of
 # P particles whose contact pair force has fix sphgran/contact normal NORMAL
-# rim_points RIM_POINTS, and pair_style sphgran/elastic momentum MOMENTUM
+# rim_points RIM_POINTS (and curve CURVE with the outline law), and
+# pair_style sphgran/elastic momentum MOMENTUM
 calibrate_twin() {
-  local lmp=$1 p=$2 speed=$3 normal=$4 rim_points=$5 momentum=$6
-  shift 6
-  local contact=(-var normal "$normal" -var rim_points "$rim_points" -var momentum "$momentum")
+  local lmp=$1 p=$2 speed=$3 normal=$4 rim_points=$5 momentum=$6 curve=$7
+  shift 7
+  local contact=(-var normal "$normal" -var rim_points "$rim_points" -var momentum "$momentum" -var curve "$curve")
   for d in 1 2; do
     "$lmp" -in in.calibrate -var P "$p" "${contact[@]}" -var disks $d -log "log.calibrate.$d" -screen none
   done

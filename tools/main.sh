@@ -10,6 +10,7 @@
 #   SPHGRAN_JAMMING_ARGS="-var N 100" bash tools/main.sh   (a smaller scene)
 #   SPHGRAN_JAMMING_ARGS="-var P 19 -var normal average" bash tools/main.sh   (the paper's contact normal)
 #   SPHGRAN_JAMMING_ARGS="-var rim_points 0 -var momentum paper" bash tools/main.sh   (the defaults before 2026-12-17)
+#   SPHGRAN_JAMMING_ARGS="-var normal outline -var rim_points 0 -var curve bspline" bash tools/main.sh   (the outline law, B-spline curve)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SPHGRAN_BUILD:-$top/build}
@@ -68,7 +69,7 @@ if unchanged "$stamp"; then
   echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
 else
   rm -f stamp dem-contacts.*.dump dem-disks.*.dump jamming-dem.dat
-  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal colour)" "$(value_of rim_points 2)" "$(value_of momentum corrected)" --figure "$out/dem-calibration.png"
+  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal colour)" "$(value_of rim_points 2)" "$(value_of momentum corrected)" "$(value_of curve circles)" --figure "$out/dem-calibration.png"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time|^onset"

@@ -44,7 +44,7 @@ other=(-var rim_points 0 -var momentum paper)
 
 cd "$work/jamming-dem"
 stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-calibrate_twin "$lmp" 7 5 colour 0 corrected > /dev/null
+calibrate_twin "$lmp" 7 5 colour 0 corrected circles > /dev/null
 for run in a b; do
   "$lmp" -in in.jamming-dem "${scene[@]}" -log none -screen none && mv jamming-dem.dat "dem.1.$run.dat"
 done

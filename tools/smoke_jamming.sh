@@ -23,7 +23,7 @@ frames=$(find frames -name 'particles.*.dump' | wc -l)
 
 cd "$work/jamming-dem"
 stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-calibrate_twin "$lmp" 7 5 colour 0 corrected
+calibrate_twin "$lmp" 7 5 colour 0 corrected circles
 "$lmp" -in in.jamming-dem "${fast[@]}" -log log.lammps -screen none
 dem_rows=$(grep -cv '^#' jamming-dem.dat)
 [ "$dem_rows" -gt 10 ] || { echo "smoke_jamming: only $dem_rows rows in jamming-dem.dat" >&2; exit 1; }

@@ -42,7 +42,7 @@ mkdir -p "$out/calibration/jamming-dem"
   runs=$out/calibration
   if [ ! -f stamp ] || [ "$(cat stamp)" != "$stamp" ]; then
     stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-    calibrate_twin "$lmp" "$p" "${speed:-0.75}" colour "${rim_points:-2}" "${momentum:-corrected}"
+    calibrate_twin "$lmp" "$p" "${speed:-0.75}" colour "${rim_points:-2}" "${momentum:-corrected}" circles
     echo "$stamp" > stamp
   fi
 )
