@@ -33,6 +33,9 @@ cd "$work"
 for f in force_chains coordination pressure force_pdf; do test -s "figures/$f.png"; done
 /usr/bin/python3 "$top/tools/animate_cycle.py" jamming figures/cycle.gif
 test -s figures/cycle.gif
+/usr/bin/python3 "$top/tools/contact_misalignment.py" jamming --bins 3 > misalignment.txt
+grep -q "^  RMS sine = " misalignment.txt ||
+  { echo "smoke_jamming: contact_misalignment.py printed no fit" >&2; exit 1; }
 # the deck's material_options reach the pair style: a material with 9 times
 # lead's sound speed puts the scene's step above the stable limit
 mkdir -p "$work/stiff" && cd "$work/stiff"
