@@ -20,19 +20,13 @@ deformation).
 Usage: contact_misalignment.py RUN_DIR [RUN_DIR ...] [--bins 8]
 """
 import argparse
-import glob
 import os
+import sys
 
 import numpy as np
 
-
-def read_dump(path):
-    """the step and the rows (8 columns) of one local dump"""
-    with open(path) as f:
-        lines = f.readlines()
-    step = int(lines[1])
-    rows = [[float(v) for v in line.split()] for line in lines[9:] if len(line.split()) == 8]
-    return step, np.array(rows).reshape(-1, 8)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_jamming import read_contacts  # noqa: E402
 
 
 def misalignment(rows):
@@ -51,15 +45,14 @@ def main(argv=None):
     parser.add_argument("--bins", type=int, default=0, help="bins of force for the floor and slope")
     args = parser.parse_args(argv)
     for run in args.runs:
-        paths = sorted(glob.glob(os.path.join(run, "contacts.*.dump")), key=lambda p: int(p.split(".")[-2]))
-        if not paths:
+        snapshots = read_contacts(run)
+        if not snapshots:
             print(f"{run}: no contacts.*.dump")
             continue
         print(f"{run}:")
         print("     step  contacts   mean |F| (N/m)   RMS sine (force-weighted)   largest")
         forces, sines = [], []
-        for path in paths:
-            step, rows = read_dump(path)
+        for step, rows in snapshots:
             magnitude, sine = misalignment(rows)
             if len(magnitude) == 0:
                 continue
