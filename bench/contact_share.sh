@@ -24,7 +24,7 @@ for ((r = 0; r < repeats; r++)); do
     elif [ "$law" = colour-rim2 ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal colour -var rim_points 2 -log none)
     elif [ "$law" = outline-bspline ]; then
-      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var rim_points "0 curve bspline" -log none)
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -log none)
     else
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal "$law" -log none)
     fi
