@@ -7,7 +7,13 @@ Usage: quasistatic_check.py FAST.dat SLOW.dat [--bin 0.01] [--from 0.85] [--tole
 
 Both files are fix ave/time series of in.jamming or in.jamming-dem. Prints
 the relative change of the bin means (slow / fast - 1) and exits 1 when any
-bin or the hold changes by more than the tolerance.
+bin or the hold changes by more than the tolerance. A bin's mean is the
+average over phi of the pressure interpolated linearly between the rows,
+not the mean of the rows in it: the rows of two runs fall at other phases
+of the bin, and on a steep P(phi) the mean of the rows moves with the
+phase by up to half a row's slope (2.5% in the bin above the onset of the
+jamming example), while the interpolated average agrees within 0.2% with
+a series ten times denser (examples/jamming/README.md, "Quasi-static").
 """
 import argparse
 import os
@@ -22,6 +28,24 @@ from plot_jamming import read_series  # noqa: E402
 def first_compression(series):
     mask = (series["cycle"] == 1) & (series["stage"] == 1)
     return series["phi"][mask], series["p_walls"][mask]
+
+
+def bin_means(phi, p, edges):
+    """The average over phi of each bin [edges[k], edges[k+1]] of the
+    piecewise-linear P(phi) through the rows (phi increasing); NaN for a bin
+    the rows do not cover."""
+    order = np.argsort(phi, kind="stable")
+    phi, p = phi[order], p[order]
+    means = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        if lo < phi[0] or hi > phi[-1]:
+            means.append(np.nan)
+            continue
+        inside = (phi > lo) & (phi < hi)
+        x = np.concatenate(([lo], phi[inside], [hi]))
+        y = np.concatenate(([np.interp(lo, phi, p)], p[inside], [np.interp(hi, phi, p)]))
+        means.append(np.trapz(y, x) / (hi - lo))
+    return np.array(means)
 
 
 def first_hold(series):
@@ -39,16 +63,22 @@ def main(argv=None):
     args = parser.parse_args(argv)
     fast, slow = read_series(args.fast), read_series(args.slow)
     (phi_f, p_f), (phi_s, p_s) = first_compression(fast), first_compression(slow)
-    edges = np.arange(args.start, max(phi_f.max(), phi_s.max()) + args.bin, args.bin)
+    # bins of the given width up to the largest phi both runs reach (a rest
+    # narrower than half a bin joins the last bin)
+    top = min(phi_f.max(), phi_s.max())
+    edges = np.arange(args.start, top, args.bin)
+    if len(edges) > 1 and top - edges[-1] < 0.5 * args.bin:
+        edges[-1] = top
+    else:
+        edges = np.append(edges, top)
     worst = 0.0
     print("phi bin        P fast (MPa)  P slow (MPa)  change")
-    for lo, hi in zip(edges[:-1], edges[1:]):
-        a, b = p_f[(phi_f >= lo) & (phi_f < hi)], p_s[(phi_s >= lo) & (phi_s < hi)]
-        if len(a) == 0 or len(b) == 0:
+    for lo, hi, a, b in zip(edges[:-1], edges[1:], bin_means(phi_f, p_f, edges), bin_means(phi_s, p_s, edges)):
+        if np.isnan(a) or np.isnan(b):
             continue
-        change = b.mean() / a.mean() - 1.0
+        change = b / a - 1.0
         worst = max(worst, abs(change))
-        print(f"{lo:.3f}-{hi:.3f}  {a.mean() / 1e6:12.3f}  {b.mean() / 1e6:12.3f}  {100 * change:+6.1f}%")
+        print(f"{lo:.3f}-{hi:.3f}  {a / 1e6:12.3f}  {b / 1e6:12.3f}  {100 * change:+6.1f}%")
     hold_f, hold_s = first_hold(fast), first_hold(slow)
     change = hold_s / hold_f - 1.0
     worst = max(worst, abs(change))

@@ -36,6 +36,27 @@ test -s figures/cycle.gif
 /usr/bin/python3 "$top/tools/contact_misalignment.py" jamming --bins 3 > misalignment.txt
 grep -q "^  RMS sine = " misalignment.txt ||
   { echo "smoke_jamming: contact_misalignment.py printed no fit" >&2; exit 1; }
+# the quasi-static check's bin means are averages over phi: a quadratic
+# P(phi) sampled at rows of any phase gives each bin's exact average to the
+# interpolation's error (h^2 P'' / 12 over a row spacing h), where the mean
+# of the rows would be off by up to half a row's slope
+/usr/bin/python3 - "$top/tools" <<'PY'
+import sys
+import numpy as np
+sys.path.insert(0, sys.argv[1])
+from quasistatic_check import bin_means
+edges = np.array([0.84, 0.85, 0.86])
+exact = [((b - 0.8) ** 3 - (a - 0.8) ** 3) / (3 * (b - a)) for a, b in zip(edges[:-1], edges[1:])]
+for phase in (0.0, 0.3, 0.7):
+    phi = 0.83 + 0.0006 * (np.arange(60) + phase)
+    means = bin_means(phi, (phi - 0.8) ** 2, edges)
+    error = np.max(np.abs(means / exact - 1))
+    assert error < 0.0006 ** 2 / 12 / 0.04 ** 2 * 2, (phase, error)
+print("smoke_jamming: quasi-static bin means exact for a smooth P(phi)")
+PY
+/usr/bin/python3 "$top/tools/quasistatic_check.py" jamming/jamming.dat jamming/jamming.dat --from 0.82 > quasistatic.txt
+grep -q "largest change 0.0%, tolerance 5%: passed" quasistatic.txt ||
+  { echo "smoke_jamming: quasistatic_check.py of a run against itself did not pass" >&2; exit 1; }
 # the deck's material_options reach the pair style: a material with 9 times
 # lead's sound speed puts the scene's step above the stable limit
 mkdir -p "$work/stiff" && cd "$work/stiff"
