@@ -17,7 +17,10 @@ on a) and dem-disks.*.dump (id x y radius). Writes
                      cycle, semi-log, with the fitted exponential tail (Fig. 5)
 and prints, per method: the onset of jamming, the held states of each cycle
 (pressure from walls and contacts, Z without rattlers, psi_6) and the fitted
-tail exponents.
+tail exponents; with --dem also the small-deformation comparison: the wall
+pressures of the first compression averaged over phi (between the rows,
+interpolated) in the 0.01 above the twin's onset, their ratio, and the phi
+at which the twin's overlap passes 10% of R.
 """
 import argparse
 import glob
@@ -93,6 +96,24 @@ def read_contacts(run_dir):
         rows = np.array([[float(v) for v in line.split()] for line in lines[start:] if line.strip()])
         snapshots.append((step, rows.reshape(-1, 8)))
     return sorted(snapshots, key=lambda s: s[0])
+
+
+def bin_means(phi, p, edges):
+    """The average over phi of each bin [edges[k], edges[k+1]] of the
+    piecewise-linear P(phi) through the rows (phi increasing); NaN for a bin
+    the rows do not cover."""
+    order = np.argsort(phi, kind="stable")
+    phi, p = phi[order], p[order]
+    means = []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        if lo < phi[0] or hi > phi[-1]:
+            means.append(np.nan)
+            continue
+        inside = (phi > lo) & (phi < hi)
+        x = np.concatenate(([lo], phi[inside], [hi]))
+        y = np.concatenate(([np.interp(lo, phi, p)], p[inside], [np.interp(hi, phi, p)]))
+        means.append(np.trapz(y, x) / (hi - lo))
+    return np.array(means)
 
 
 def state_at(series, step):
@@ -248,6 +269,30 @@ def report(run):
               f"({m['p_total'] / walls:.3f}), Z {m['z']:.2f}, Z_nr {m['z_nr']:.2f}{extra}")
 
 
+def small_deformation(sph, dem, width=0.01):
+    """SPH against its DEM twin where rigid disks are a fair model: the first
+    compression's wall pressures averaged over phi from the twin's onset
+    (first backbone) to 0.01 above it, and where the twin's overlap passes
+    10% of R."""
+    start = onset(dem.series)[0][0]
+    if start is None:
+        return
+    edges = np.array([start, start + width])
+    means = []
+    for run in (sph, dem):
+        s = run.series
+        first = (s["cycle"] == 1) & (s["stage"] == 1)
+        means.append(bin_means(s["phi"][first], s["p_walls"][first], edges)[0])
+    if np.isnan(means).any() or means[1] <= 0:
+        return
+    print(f"SPH / DEM: wall pressure over phi {start:.4f}-{start + width:.4f} (the twin's onset and "
+          f"{width} above): {means[0] / 1e6:.3f} / {means[1] / 1e6:.3f} MPa = {means[0] / means[1]:.2f}")
+    s = dem.series
+    deep = (s["cycle"] == 1) & (s["stage"] == 1) & (s["overlap"] > 0.1)
+    if deep.any():
+        print(f"DEM: overlap passes 10% of R at phi {s['phi'][deep].min():.4f}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run_dir")
@@ -269,6 +314,8 @@ def main():
         report(run)
     for label, c, beta, n in fits:
         print(f"{label}: cycle {c}: force PDF tail exp(-beta f/<f>), beta = {beta:.2f} ({n} contacts)")
+    if len(runs) == 2:
+        small_deformation(*runs)
     print(f"wrote force_chains.png coordination.png pressure.png force_pdf.png in {args.out_dir}")
     return 0
 

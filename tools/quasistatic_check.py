@@ -22,30 +22,12 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_jamming import read_series  # noqa: E402
+from plot_jamming import bin_means, read_series  # noqa: E402
 
 
 def first_compression(series):
     mask = (series["cycle"] == 1) & (series["stage"] == 1)
     return series["phi"][mask], series["p_walls"][mask]
-
-
-def bin_means(phi, p, edges):
-    """The average over phi of each bin [edges[k], edges[k+1]] of the
-    piecewise-linear P(phi) through the rows (phi increasing); NaN for a bin
-    the rows do not cover."""
-    order = np.argsort(phi, kind="stable")
-    phi, p = phi[order], p[order]
-    means = []
-    for lo, hi in zip(edges[:-1], edges[1:]):
-        if lo < phi[0] or hi > phi[-1]:
-            means.append(np.nan)
-            continue
-        inside = (phi > lo) & (phi < hi)
-        x = np.concatenate(([lo], phi[inside], [hi]))
-        y = np.concatenate(([np.interp(lo, phi, p)], p[inside], [np.interp(hi, phi, p)]))
-        means.append(np.trapz(y, x) / (hi - lo))
-    return np.array(means)
 
 
 def first_hold(series):

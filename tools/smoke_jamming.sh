@@ -29,7 +29,9 @@ dem_rows=$(grep -cv '^#' jamming-dem.dat)
 [ "$dem_rows" -gt 10 ] || { echo "smoke_jamming: only $dem_rows rows in jamming-dem.dat" >&2; exit 1; }
 
 cd "$work"
-/usr/bin/python3 "$top/tools/plot_jamming.py" jamming figures --dem jamming-dem
+/usr/bin/python3 "$top/tools/plot_jamming.py" jamming figures --dem jamming-dem > summary.txt
+grep -q "^SPH / DEM: wall pressure over phi " summary.txt ||
+  { echo "smoke_jamming: plot_jamming.py printed no small-deformation comparison" >&2; exit 1; }
 for f in force_chains coordination pressure force_pdf; do test -s "figures/$f.png"; done
 /usr/bin/python3 "$top/tools/animate_cycle.py" jamming figures/cycle.gif
 test -s figures/cycle.gif
