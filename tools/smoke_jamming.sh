@@ -46,7 +46,7 @@ grep -q "^  RMS sine = " misalignment.txt ||
 import sys
 import numpy as np
 sys.path.insert(0, sys.argv[1])
-from quasistatic_check import bin_means
+from plot_jamming import bin_means
 edges = np.array([0.84, 0.85, 0.86])
 exact = [((b - 0.8) ** 3 - (a - 0.8) ** 3) / (3 * (b - a)) for a, b in zip(edges[:-1], edges[1:])]
 for phase in (0.0, 0.3, 0.7):
