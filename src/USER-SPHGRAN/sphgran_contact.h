@@ -303,24 +303,16 @@ inline void catmull_rom_weights(double t, double beta[4])
   beta[3] = 0.5 * (-t2 + t3);
 }
 
-// the uniform cubic B-spline's weights of c[0..3] at t between c[1] and c[2],
-// and their first and second derivatives in t: a curve that smooths the rim
-// particles (it passes inside them) with weights that are never negative
-inline void bspline_weights(double t, double beta[4], double first[4], double second[4])
+// the uniform cubic B-spline's weights of c[0..3] at t between c[1] and c[2]:
+// a curve that smooths the rim particles (it passes inside them) with
+// weights that are never negative
+inline void bspline_weights(double t, double beta[4])
 {
   const double s = 1.0 - t, t2 = t * t;
   beta[0] = s * s * s / 6.0;
   beta[1] = (3.0 * t2 * t - 6.0 * t2 + 4.0) / 6.0;
   beta[2] = (-3.0 * t2 * t + 3.0 * t2 + 3.0 * t + 1.0) / 6.0;
   beta[3] = t2 * t / 6.0;
-  first[0] = -0.5 * s * s;
-  first[1] = 1.5 * t2 - 2.0 * t;
-  first[2] = -1.5 * t2 + t + 0.5;
-  first[3] = 0.5 * t2;
-  second[0] = s;
-  second[1] = 3.0 * t - 2.0;
-  second[2] = 1.0 - 3.0 * t;
-  second[3] = t;
 }
 
 // the rim point at t between c[1] and c[2], with its weights
@@ -403,16 +395,13 @@ class OutlineSegment {
             ? (inward.x * tangent.y - inward.y * tangent.x) / tangent_length
             : 0.0;
       }
-      // the segment's length along the curve (3-point Gauss-Legendre of |x'|)
-      constexpr double node = 0.7745966692414834;
-      const double nodes[3] = {0.5 * (1.0 - node), 0.5, 0.5 * (1.0 + node)};
-      const double gauss[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
-      curve_length = 0.0;
-      for (int k = 0; k < 3; k++) {
-        Vec2 point, first;
-        evaluate(nodes[k], point, first);
-        curve_length += gauss[k] * std::sqrt(dot(first, first));
-      }
+      // the cubic in powers of t (bspline_weights' polynomials collected),
+      // so that the nearest-point search evaluates it by Horner's rule
+      const Vec2 &p0 = relative[0], &p2 = relative[2], &p3 = relative[3];    // relative[1] = 0
+      power[0] = {(p0.x + p2.x) / 6.0, (p0.y + p2.y) / 6.0};
+      power[1] = {0.5 * (p2.x - p0.x), 0.5 * (p2.y - p0.y)};
+      power[2] = {0.5 * (p0.x + p2.x), 0.5 * (p0.y + p2.y)};
+      power[3] = {(-p0.x - 3.0 * p2.x + p3.x) / 6.0, (-p0.y - 3.0 * p2.y + p3.y) / 6.0};
     }
   }
 
@@ -459,8 +448,7 @@ class OutlineSegment {
   void weights(double t, const Vec2 &point, double beta[4]) const
   {
     if (smoothing) {    // the B-spline is linear in the particles: its own weights
-      double first[4], second[4];
-      bspline_weights(t, beta, first, second);
+      bspline_weights(t, beta);
       return;
     }
     catmull_rom_weights(t, beta);
@@ -494,7 +482,20 @@ class OutlineSegment {
   // mean of its two arcs' (exact on a circle).
   double line_weight(double parameter_weight, const Vec2 &tangent) const
   {
-    if (smoothing) return parameter_weight * std::sqrt(dot(tangent, tangent)) / curve_length;
+    if (smoothing) {
+      // the segment's length along the curve (3-point Gauss-Legendre of
+      // |x'|), needed only where a node's force is applied
+      constexpr double node = 0.7745966692414834;
+      const double nodes[3] = {0.5 * (1.0 - node), 0.5, 0.5 * (1.0 + node)};
+      const double gauss[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+      double curve_length = 0.0;
+      for (int k = 0; k < 3; k++) {
+        Vec2 point, first;
+        evaluate(nodes[k], point, first);
+        curve_length += gauss[k] * std::sqrt(dot(first, first));
+      }
+      return parameter_weight * std::sqrt(dot(tangent, tangent)) / curve_length;
+    }
     double arcs = 0.0;
     for (int arc = 0; arc < 2; arc++) {
       const double half_angle_sine = 0.5 * kappa[arc] * length;
@@ -553,20 +554,11 @@ class OutlineSegment {
 
   void smooth_point(double t, Vec2 &point, Vec2 &first, Vec2 *second) const
   {
-    double beta[4], d1[4], d2[4];
-    bspline_weights(t, beta, d1, d2);
-    point = origin;
-    first = {0.0, 0.0};
-    Vec2 bend = {0.0, 0.0};
-    for (int m = 0; m < 4; m++) {
-      point.x += beta[m] * relative[m].x;
-      point.y += beta[m] * relative[m].y;
-      first.x += d1[m] * relative[m].x;
-      first.y += d1[m] * relative[m].y;
-      bend.x += d2[m] * relative[m].x;
-      bend.y += d2[m] * relative[m].y;
-    }
-    if (second) *second = bend;
+    const Vec2 &a0 = power[0], &a1 = power[1], &a2 = power[2], &a3 = power[3];
+    point = {origin.x + a0.x + t * (a1.x + t * (a2.x + t * a3.x)),
+             origin.y + a0.y + t * (a1.y + t * (a2.y + t * a3.y))};
+    first = {a1.x + t * (2.0 * a2.x + 3.0 * t * a3.x), a1.y + t * (2.0 * a2.y + 3.0 * t * a3.y)};
+    if (second) *second = {2.0 * a2.x + 6.0 * t * a3.x, 2.0 * a2.y + 6.0 * t * a3.y};
   }
 
   void place(double t, const double h[2], const double dh[2], Vec2 &point, Vec2 &first) const
@@ -581,7 +573,8 @@ class OutlineSegment {
   Vec2 origin, chord, normal, relative[4];
   double length, kappa[2], end_root[2];
   bool smoothing = false;
-  double end_shrink[2] = {0.0, 0.0}, curve_length = 0.0;
+  double end_shrink[2] = {0.0, 0.0};
+  Vec2 power[4];    // the B-spline in powers of t, relative to origin
 };
 
 // the point of the outline through c[0..3] at t, its derivative in t and
@@ -788,7 +781,10 @@ int penetrating_nodes(Overlap &&overlap, double reject, double t[], double w[])
       const double next = std::min(std::max(root - value / slope, 0.0), 1.0);
       const double change = std::fabs(next - root);
       root = next;
-      if (change < 1.0e-11) break;    // quadratic convergence: the root is at round-off
+      // quadratic convergence: after a change below 1e-6 the root is within
+      // about 1e-12, and the integral's error is quadratic in it (the
+      // overlap vanishes at the root)
+      if (change < 1.0e-6) break;
     }
     ends[nends++] = root;
   }
