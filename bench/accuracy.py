@@ -77,7 +77,9 @@ def packing_rows(lmp, sizes, calibration):
     """One compression of 100 disks by each SPH resolution and the DEM twin."""
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     two = ["mpirun", "-np", "2", "--oversubscribe", lmp]
-    scene = ["-var", "N", "100", "-var", "cycles", "1", "-var", "speed", "0.75"]
+    # the colour law with rim points, as measured (7-particle disks need it)
+    scene = ["-var", "N", "100", "-var", "cycles", "1", "-var", "speed", "0.75", "-var", "normal", "colour",
+             "-var", "rim_points", "2"]
     rows, curves = [], {}
     with tempfile.TemporaryDirectory() as work:
         jam, dem = os.path.join(work, "jamming"), os.path.join(work, "jamming-dem")
@@ -159,7 +161,7 @@ def main(argv=None):
             rows.append(dict(method=f"SPH {n}", measure="brazilian", error=max(abs(err_xx), abs(err_yy)),
                              detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}% (ring mean, of the point load's)",
                              cost=seconds / simulated_ms))
-            seconds, steps = run(lmp, column, work, {"P": n, "disks": 2})
+            seconds, steps = run(lmp, column, work, {"P": n, "disks": 2, "normal": "colour", "rim_points": 2})
             data = np.loadtxt(os.path.join(work, f"calibrate.{n}.2.dat"), comments="#")
             curves[n] = (data[:, 1], data[:, 2])
             rows.append(dict(method=f"SPH {n}", measure="force-approach", error=None, detail="",

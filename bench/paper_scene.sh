@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The paper's scene (IMECE2016-67553: 2400 disks x 61 particles, ten cycles;
 # here at 0.5 m/s with rim points, -var N 2400 -var P 61 -var cycles 10
-# -var speed 0.5 -var rim_points 2): the packing's generation time, and the
+# -var speed 0.5 -var normal colour -var rim_points 2): the packing's generation time, and the
 # throughput and memory of its first piece (-var until 2000: one output
 # interval, 2000 steps of 1e-7 s) on 1 and 2 ranks, interleaved, REPEATS
 # times (medians); the default scene's first piece (200 x 37, its 2000 steps
@@ -24,8 +24,8 @@ for n in 2400 200; do
     /usr/bin/time -f "%e s %M kB" -o "prepare.$n.time" "$lmp" -in in.prepare -var N "$n" -log "log.prepare.$n" -screen none
   fi
 done
-paper=(-var N 2400 -var P 61 -var cycles 10 -var speed 0.5 -var rim_points 2 -var until 2000)
-small=(-var N 200 -var P 37 -var rim_points 2 -var until 2000)
+paper=(-var N 2400 -var P 61 -var cycles 10 -var speed 0.5 -var normal colour -var rim_points 2 -var until 2000)
+small=(-var N 200 -var P 37 -var normal colour -var rim_points 2 -var until 2000)
 for r in $(seq "$repeats"); do
   for ranks in 1 2; do
     for scene in paper small; do

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's main-job command: set up and build, then run the cyclic
 # compression of examples/jamming (200 lead disks of 37 SPH particles, two
-# cycles, about 16 minutes on 2 cores), its DEM twin examples/jamming-dem
+# cycles, about 17 minutes on 2 cores), its DEM twin examples/jamming-dem
 # (calibrated on the same SPH disks; seconds) and the elastic-disk example,
 # and write their figures as PNG files into out/, with an animation of the
 # first cycle (out/jamming-cycle.gif). Safe to run again: a run whose
@@ -9,8 +9,8 @@
 # repeated, only plotted.
 #   SPHGRAN_JAMMING_ARGS="-var N 100" bash tools/main.sh   (a smaller scene)
 #   SPHGRAN_JAMMING_ARGS="-var P 19 -var normal average" bash tools/main.sh   (the paper's contact normal)
-#   SPHGRAN_JAMMING_ARGS="-var rim_points 0 -var momentum paper" bash tools/main.sh   (the defaults before 2026-12-17)
-#   SPHGRAN_JAMMING_ARGS="-var normal outline -var rim_points 0 -var curve bspline" bash tools/main.sh   (the outline law, B-spline curve)
+#   SPHGRAN_JAMMING_ARGS="-var normal colour -var rim_points 2" bash tools/main.sh   (the colour law with rim points: the default before 2026-12-21)
+#   SPHGRAN_JAMMING_ARGS="-var normal colour -var rim_points 0 -var momentum paper" bash tools/main.sh   (the defaults before 2026-12-17)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 build=${SPHGRAN_BUILD:-$top/build}
@@ -69,7 +69,7 @@ if unchanged "$stamp"; then
   echo "main job: DEM twin unchanged since $(date -r stamp), plotting only"
 else
   rm -f stamp dem-contacts.*.dump dem-disks.*.dump jamming-dem.dat
-  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal colour)" "$(value_of rim_points 2)" "$(value_of momentum corrected)" "$(value_of curve circles)" --figure "$out/dem-calibration.png"
+  calibrate_twin "$build/lmp" "$p" "$(value_of speed 0.75)" "$(value_of normal outline)" "$(value_of rim_points 0)" "$(value_of momentum corrected)" "$(value_of curve bspline)" --figure "$out/dem-calibration.png"
   echo "main job: running the DEM twin on $ranks ranks"
   # shellcheck disable=SC2086
   "${lmp[@]}" -in in.jamming-dem $jamming_args -log log.lammps | grep -E "^jamming-dem:|Loop time|^onset"

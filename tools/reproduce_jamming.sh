@@ -5,9 +5,9 @@
 # follows a different path on another rank count) and, on the same rank
 # count, the same output file; 1 and 2 ranks give the same curves within
 # plotting accuracy (1% of each observable's range), for SPH and the DEM twin.
-# The default colour contact law with rim points (with it 7-particle disks
-# jam), and the same without rim points and with the paper's momentum
-# equation. 1 and 2 ranks sum the pairs of a disk split between ranks in
+# The colour contact law with rim points (7-particle disks are too coarse
+# for the decks' default outline law), and the same without rim points and
+# with the paper's momentum equation. 1 and 2 ranks sum the pairs of a disk split between ranks in
 # another order: the printed series agree to round-off, amplified by the
 # packing's dynamics (5e-7 of a range at most with the defaults).
 #   tools/reproduce_jamming.sh LMP WORKDIR
@@ -22,7 +22,7 @@ rm -rf "$work" && mkdir -p "$work/jamming" "$work/jamming-dem"
 runs=$work
 # shellcheck source=tools/jamming_stage.sh
 source "$top/tools/jamming_stage.sh"
-scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1)
+scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1 -var normal colour -var rim_points 2)
 
 cd "$work/jamming"
 stage_decks jamming in.prepare in.jamming scene.include protocol.include

@@ -18,7 +18,7 @@ runs=$work
 # shellcheck source=tools/jamming_stage.sh
 source "$top/tools/jamming_stage.sh"
 stage_decks jamming in.prepare in.jamming scene.include protocol.include
-scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1 -var rim_points 2)
+scene=(-var N 100 -var P 7 -var cycles 1 -var speed 5 -var hold_transits 1 -var normal colour -var rim_points 2)
 "$lmp" -in in.prepare -var N 100 -log none -screen none
 
 for d in whole pieces; do

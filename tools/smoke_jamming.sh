@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# A seconds-long run of the jamming decks (100 disks of 7 particles, one fast
-# cycle), of the DEM twin's calibration and run, and of the figure tool, so
-# that the test suite catches a broken deck or tool.
+# A seconds-long run of the jamming decks (100 disks of 7 particles with the
+# colour law, one fast cycle; and the start of a cycle of 19-particle disks
+# with the decks' default outline law), of the DEM twin's calibration and
+# run, and of the figure tool, so that the test suite catches a broken deck
+# or tool.
 #   tools/smoke_jamming.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,7 +16,7 @@ source "$top/tools/jamming_stage.sh"
 cd "$work/jamming"
 stage_decks jamming in.prepare in.jamming scene.include protocol.include
 "$lmp" -in in.prepare -var N 100 -log none -screen none
-fast=(-var N 100 -var P 7 -var cycles 1 -var speed 20 -var hold_transits 1 -var rim_points 0)
+fast=(-var N 100 -var P 7 -var cycles 1 -var speed 20 -var hold_transits 1 -var normal colour -var rim_points 0)
 "$lmp" -in in.jamming "${fast[@]}" -var frames 6 -log log.lammps -screen none
 rows=$(grep -cv '^#' jamming.dat)
 frames=$(find frames -name 'particles.*.dump' | wc -l)
@@ -71,4 +73,16 @@ fi
 grep -q "^ERROR: Fix sphgran/integrate: time step .* is above the stable limit" log.lammps ||
   { echo "smoke_jamming: no stable-limit ERROR for a stiffer material" >&2; exit 1; }
 
-echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures, an animation of $frames frames, a stiffer material refused"
+# the deck's default contact (the outline law, B-spline curve; 19 particles
+# per disk or more), the first 3000 steps of a cycle at 5 m/s
+mkdir -p "$work/default" && cd "$work/default"
+stage_decks jamming in.jamming scene.include protocol.include
+cp "$work/jamming/disks.100.mono.include" .
+"$lmp" -in in.jamming -var N 100 -var P 19 -var cycles 1 -var speed 5 -var hold_transits 1 -var until 3000 \
+  -log log.lammps -screen none
+grep -q "^fix  *contact all sphgran/contact normal outline rim_points 0 curve bspline *$" log.lammps ||
+  { echo "smoke_jamming: the deck's default is not the outline law with the B-spline curve" >&2; exit 1; }
+default_rows=$(grep -cv '^#' jamming.dat)
+[ "$default_rows" -gt 10 ] || { echo "smoke_jamming: only $default_rows rows with the default law" >&2; exit 1; }
+
+echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures, an animation of $frames frames, a stiffer material refused, $default_rows rows with the default law"

@@ -8,7 +8,7 @@
 # repeated.
 #   tools/ten_cycles.sh OUT_DIR
 #   env: SPHGRAN_BUILD (build/), SEEDS ("1 2 3"), N (100), P (19), JOBS (2),
-#        CYCLES (10), SPH_ARGS ("-var rim_points 2"), SCENE_ARGS (more -var
+#        CYCLES (10), SPH_ARGS ("-var normal colour -var rim_points 2"), SCENE_ARGS (more -var
 #        settings for both decks, e.g. "-var speed 5 -var hold_transits 1")
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +20,7 @@ n=${N:-100}
 p=${P:-19}
 jobs=${JOBS:-2}
 cycles=${CYCLES:-10}
-sph_args=${SPH_ARGS:--var rim_points 2}
+sph_args=${SPH_ARGS:--var normal colour -var rim_points 2}
 rim_points=$(echo "$sph_args" | sed -n 's/.*-var rim_points \([^ ]*\).*/\1/p')
 momentum=$(echo "$sph_args" | sed -n 's/.*-var momentum \([^ ]*\).*/\1/p')
 scene="-var N $n -var P $p -var cycles $cycles ${SCENE_ARGS:-}"

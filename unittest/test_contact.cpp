@@ -810,12 +810,14 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
 {
     int nprocs;
     MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-    for (const std::string options : {"", "rim_points 2", "normal outline"}) {
+    for (const std::string options :
+         {"", "rim_points 2", "normal outline", "normal outline curve bspline"}) {
         // written at step 2300 of the 2600 ('*' is the step)
         const std::string stem = "sphgran_contact_restart." + std::to_string(nprocs) +
-                                 (options.empty()             ? ""
-                                  : options == "rim_points 2" ? ".rim"
-                                                              : ".outline");
+                                 (options.empty()               ? ""
+                                  : options == "rim_points 2"   ? ".rim"
+                                  : options == "normal outline" ? ".outline"
+                                                                : ".bspline");
         const std::string root = stem + ".*.bin", file = stem + ".2300.bin";
         const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
         State continued, restarted;
