@@ -36,6 +36,12 @@ Variants (each a candidate cure):
                       each pole (weights cos^2), against the closed form of
                       that load (a superposition of two-point loads)
   --h-ratio H_OVER_DP the smoothing length over the spacing (1.5, the decks')
+  --relaxed REACH     the interior particles (all but the centre and the rim)
+                      moved to rest under a soft repulsion of range REACH dp
+                      (1.2 to 1.4) from a perturbed start inside the rim: no
+                      rings near the centre, no seam between a hexagonal core
+                      and the rings (the first ring is then the centre's six
+                      nearest particles)
   --ring-modes        per ring: the radial displacement's mean and cos 2 theta
                       parts, and the tangential one's sin 2 theta part, over
                       r and over the closed form's centre strain (a linear
@@ -44,7 +50,7 @@ Variants (each a candidate cure):
 Usage: brazilian_static_model.py [--particles 61 127] [--plain] [--volumes annulus]
                                  [--hexagonal-core 2] [--uniform-stress]
                                  [--hourglass 5 --hourglass-order 0] [--spread 30]
-                                 [--ring-modes]
+                                 [--ring-modes] [--relaxed 1.2]
 """
 import argparse
 import math
@@ -75,6 +81,27 @@ def ring_disk(rings, poles, hexagonal_core=0):
         rotation = np.array([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]])
         points = points @ rotation.T
     return points, spacing
+
+
+def relaxed_interior(points, spacing, rings, reach, steps=4000, seed=0):
+    """the particles between the centre and the rim moved to rest under the
+    repulsion (1 - r / (reach dp)) between all pairs, from the rings
+    perturbed by 0.05 dp, kept within (rings - 0.6) dp of the centre"""
+    x = points.copy()
+    radius = np.hypot(x[:, 0], x[:, 1])
+    free = (radius > 0.5 * spacing) & (radius < (rings - 0.1) * spacing)
+    x[free] += 0.05 * spacing * np.random.default_rng(seed).standard_normal((free.sum(), 2))
+    cutoff, limit = reach * spacing, (rings - 0.6) * spacing
+    for _ in range(steps):
+        d = x[:, None, :] - x[None, :, :]
+        r = np.hypot(d[..., 0], d[..., 1]) + np.eye(len(x))
+        push = np.where(r < cutoff, 1.0 - r / cutoff, 0.0)
+        np.fill_diagonal(push, 0.0)
+        x[free] += 0.02 * spacing * (push[..., None] * d / r[..., None]).sum(axis=1)[free]
+        radius = np.hypot(x[:, 0], x[:, 1])
+        outside = free & (radius > limit)
+        x[outside] *= (limit / radius[outside])[:, None]
+    return x
 
 
 def kernel(h):
@@ -319,7 +346,7 @@ def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourg
     singular = np.sort(np.linalg.svd(strain, compute_uv=False))
     softest = singular[3:6] / singular[-1]
     radius = np.hypot(points[:, 0], points[:, 1])
-    ring = np.where(np.abs(radius - spacing) < 0.1 * spacing)[0]
+    ring = np.argsort(radius)[1:7]    # the centre's six nearest: the first ring
     return (stress[np.argmin(radius), :2] / exact - 1, stress[ring, :2].mean(axis=0) / exact - 1,
             softest, ring_modes(points, spacing, rings, u, hooke, exact) if modes else [])
 
@@ -336,6 +363,7 @@ def main(argv=None):
     parser.add_argument("--hourglass-order", type=int, choices=[0, 1, 2], default=1)
     parser.add_argument("--spread", type=float, default=0.0, metavar="DEGREES")
     parser.add_argument("--ring-modes", action="store_true")
+    parser.add_argument("--relaxed", type=float, default=0.0, metavar="REACH")
     parser.add_argument("--h-ratio", type=float, default=1.5, metavar="H_OVER_DP")
     args = parser.parse_args(argv)
     print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)"
@@ -343,6 +371,8 @@ def main(argv=None):
     for n in args.particles:
         rings = round((math.sqrt(9 + 12 * (n - 1)) - 3) / 6)
         points, spacing = ring_disk(rings, not args.plain, args.hexagonal_core)
+        if args.relaxed > 0.0:
+            points = relaxed_interior(points, spacing, rings, args.relaxed)
         volumes = np.full(len(points), math.pi * RADIUS ** 2 / len(points))
         if args.volumes == "annulus":
             volumes = np.full(len(points), math.pi * spacing ** 2 / 3)

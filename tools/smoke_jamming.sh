@@ -61,6 +61,16 @@ PY
 /usr/bin/python3 "$top/tools/quasistatic_check.py" jamming/jamming.dat jamming/jamming.dat --from 0.82 > quasistatic.txt
 grep -q "largest change 0.0%, tolerance 5%: passed" quasistatic.txt ||
   { echo "smoke_jamming: quasistatic_check.py of a run against itself did not pass" >&2; exit 1; }
+# an ensemble of pairs (here the run twice against itself) is compared by its means
+/usr/bin/python3 "$top/tools/quasistatic_check.py" jamming/jamming.dat jamming/jamming.dat jamming/jamming.dat \
+  jamming/jamming.dat --from 0.82 > quasistatic-ensemble.txt
+grep -q "(means over 2 packings): largest change 0.0%, tolerance 5%: passed" quasistatic-ensemble.txt ||
+  { echo "smoke_jamming: quasistatic_check.py of an ensemble of pairs did not pass" >&2; exit 1; }
+if /usr/bin/python3 "$top/tools/quasistatic_check.py" jamming/jamming.dat jamming/jamming.dat jamming/jamming.dat \
+  > /dev/null 2>&1; then
+  echo "smoke_jamming: quasistatic_check.py took an odd number of series" >&2
+  exit 1
+fi
 # the deck's material_options reach the pair style: a material with 9 times
 # lead's sound speed puts the scene's step above the stable limit
 mkdir -p "$work/stiff" && cd "$work/stiff"
