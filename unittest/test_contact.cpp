@@ -314,13 +314,12 @@ TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
 // impact speed and deflect within 5% of frictionless rigid circles with
 // the measured restitution (the criteria of the smooth contact; measured
 // values in doc/fix_sphgran_contact.rst).
-// The same with the B-spline curve (curve bspline), at the outer offsets.
+// The same with the B-spline curve (curve bspline).
 TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
 {
     for (const std::string curve : {"", " curve bspline"})
         for (int particles : {61, 127})
             for (double offset : {0.2, 0.4, 0.6}) {
-                if (!curve.empty() && offset == 0.4) continue;
                 const Oblique o = oblique_collision(particles, "outline" + curve, offset);
                 const std::string where =
                     std::to_string(particles) + " " + std::to_string(offset) + curve;
