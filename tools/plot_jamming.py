@@ -98,6 +98,12 @@ def read_contacts(run_dir):
     return sorted(snapshots, key=lambda s: s[0])
 
 
+def first_compression(series):
+    """phi and the wall pressure of the first compression (cycle 1, stage 1)."""
+    mask = (series["cycle"] == 1) & (series["stage"] == 1)
+    return series["phi"][mask], series["p_walls"][mask]
+
+
 def bin_means(phi, p, edges):
     """The average over phi of each bin [edges[k], edges[k+1]] of the
     piecewise-linear P(phi) through the rows (phi increasing); NaN for a bin
@@ -280,9 +286,7 @@ def small_deformation(sph, dem, width=0.01):
     edges = np.array([start, start + width])
     means = []
     for run in (sph, dem):
-        s = run.series
-        first = (s["cycle"] == 1) & (s["stage"] == 1)
-        means.append(bin_means(s["phi"][first], s["p_walls"][first], edges)[0])
+        means.append(bin_means(*first_compression(run.series), edges)[0])
     if np.isnan(means).any() or means[1] <= 0:
         return
     print(f"SPH / DEM: wall pressure over phi {start:.4f}-{start + width:.4f} (the twin's onset and "

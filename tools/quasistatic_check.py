@@ -30,12 +30,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_jamming import bin_means, read_series  # noqa: E402
-
-
-def first_compression(series):
-    mask = (series["cycle"] == 1) & (series["stage"] == 1)
-    return series["phi"][mask], series["p_walls"][mask]
+from plot_jamming import bin_means, first_compression, read_series  # noqa: E402
 
 
 def first_hold(series):

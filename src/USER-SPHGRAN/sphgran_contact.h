@@ -484,15 +484,18 @@ class OutlineSegment {
   {
     if (smoothing) {
       // the segment's length along the curve (3-point Gauss-Legendre of
-      // |x'|), needed only where a node's force is applied
-      constexpr double node = 0.7745966692414834;
-      const double nodes[3] = {0.5 * (1.0 - node), 0.5, 0.5 * (1.0 + node)};
-      const double gauss[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
-      double curve_length = 0.0;
-      for (int k = 0; k < 3; k++) {
-        Vec2 point, first;
-        evaluate(nodes[k], point, first);
-        curve_length += gauss[k] * std::sqrt(dot(first, first));
+      // |x'|), computed at its first force node (most segments the
+      // nearest-point search builds never carry one)
+      if (curve_length < 0.0) {
+        constexpr double node = 0.7745966692414834;
+        const double nodes[3] = {0.5 * (1.0 - node), 0.5, 0.5 * (1.0 + node)};
+        const double gauss[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+        curve_length = 0.0;
+        for (int k = 0; k < 3; k++) {
+          Vec2 point, first;
+          evaluate(nodes[k], point, first);
+          curve_length += gauss[k] * std::sqrt(dot(first, first));
+        }
       }
       return parameter_weight * std::sqrt(dot(tangent, tangent)) / curve_length;
     }
@@ -574,7 +577,8 @@ class OutlineSegment {
   double length, kappa[2], end_root[2];
   bool smoothing = false;
   double end_shrink[2] = {0.0, 0.0};
-  Vec2 power[4];    // the B-spline in powers of t, relative to origin
+  Vec2 power[4];                         // the B-spline in powers of t, relative to origin
+  mutable double curve_length = -1.0;    // its length, once a node asks (line_weight)
 };
 
 // the point of the outline through c[0..3] at t, its derivative in t and
