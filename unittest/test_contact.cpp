@@ -373,11 +373,13 @@ RestingPair resting_pair(int particles, double distance, double turn,
 // torque and |F_t| / F_n below 1e-5, F_n within 1e-4 of its mean. The
 // outline law's B-spline curve (curve bspline) is a circle only to its
 // ripple: the criteria of rim points, torque below 0.01 F_n R and F_n within
-// 10% (measured in doc/fix_sphgran_contact.rst).
+// 10% (measured in doc/fix_sphgran_contact.rst), whether the overlap is
+// integrated along one disk (the default, sides one) or both (sides both).
 TEST(Contact, ColourLawRegistrationScan)
 {
     for (const std::string options :
-         {"", "rim_points 2", "normal outline", "normal outline curve bspline"})
+         {"", "rim_points 2", "normal outline", "normal outline curve bspline",
+          "normal outline curve bspline sides both"})
         for (int particles : {19, 37, 61, 127}) {
             const bool outline = options == "normal outline";
             if (particles < 61 && options.find("normal outline") == std::string::npos) continue;
@@ -409,7 +411,8 @@ TEST(Contact, ColourLawRegistrationScan)
                 if (rim_points) EXPECT_LE(worst_torque, 0.01) << where;
                 if (outline) {
                     // the outline is the rim's circle itself: what remains is the
-                    // quadrature of the overlap's ends (measured <= 1e-6 F_n R)
+                    // quadrature of the overlap's ends (measured <= 1e-11 F_n R
+                    // along one disk, 1e-5 along both with sides both)
                     EXPECT_LE(worst_torque, 1e-5) << where;
                     EXPECT_LE(worst_ratio, 1e-5) << where;
                     EXPECT_GT(*range.first / mean, 1.0 - 1e-4) << where;

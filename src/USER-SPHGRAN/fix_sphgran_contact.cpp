@@ -86,6 +86,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
   comm_forward = std::max((int) NBOUNDARY, SLOT_COLUMNS);
   comm_reverse = 2;
 
+  bool sides_given = false;
   int iarg = 3;
   while (iarg < narg) {
     if (iarg + 1 >= narg)
@@ -114,16 +115,27 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
+    // a keyword of two words: false for the first, true for the second
+    auto one_of_two = [&](const char *first, const char *second, const char *message) {
+      if (strcmp(arg[iarg + 1], first) == 0) return false;
+      if (strcmp(arg[iarg + 1], second) != 0) error->all(FLERR, message, arg[iarg + 1]);
+      return true;
+    };
     if (strcmp(arg[iarg], "curve") == 0) {
-      if (strcmp(arg[iarg + 1], "circles") == 0)
-        model->smoothing_curve = false;
-      else if (strcmp(arg[iarg + 1], "bspline") == 0)
-        model->smoothing_curve = true;
-      else
-        error->all(FLERR,
-                   "Fix sphgran/contact: curve must be 'circles' (arcs through the rim "
-                   "particles, the default) or 'bspline' (their cubic B-spline), not {}",
-                   arg[iarg + 1]);
+      model->smoothing_curve = one_of_two(
+          "circles", "bspline",
+          "Fix sphgran/contact: curve must be 'circles' (arcs through the rim particles, the "
+          "default) or 'bspline' (their cubic B-spline), not {}");
+      iarg += 2;
+      continue;
+    }
+    if (strcmp(arg[iarg], "sides") == 0) {
+      model->both_sides = one_of_two(
+          "one", "both",
+          "Fix sphgran/contact: sides must be 'one' (the segments of the disk of the lower ID "
+          "integrate the overlap, the default) or 'both' (both disks' segments, each with half "
+          "of the traction), not {}");
+      sides_given = true;
       iarg += 2;
       continue;
     }
@@ -157,7 +169,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix sphgran/contact keyword: {} (expected threshold, critical_angle, "
-                 "area, every, interior, normal, rim_points, curve)",
+                 "area, every, interior, normal, rim_points, curve, sides)",
                  arg[iarg]);
     }
     iarg += 2;
@@ -166,6 +178,10 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR,
                "Fix sphgran/contact: curve bspline shapes the outline law's curve; use it "
                "with normal outline");
+  if (sides_given && model->law != ContactModel::OUTLINE)
+    error->all(FLERR,
+               "Fix sphgran/contact: sides chooses which disks' segments carry the outline "
+               "law; use it with normal outline");
   if (model->rim_points > 0 && model->law != ContactModel::COLOUR)
     error->all(FLERR,
                "Fix sphgran/contact: rim_points refines the colour law only; use it "
@@ -909,7 +925,8 @@ void FixSPHGranContact::rim_point_pass(double &ncontacts, double &couple, double
    whole rim of a 7-particle disk but the far particle), in the order of its
    outline (counter-clockwise: by the angle through which the normal turns
    from the nearest's, which on a convex outline grows along it); appended
-   to segment_j
+   to segment_j as its length and its particles (not chains of fewer than 4
+   particles, nor, with sides one, those of disks of a lower ID)
 ------------------------------------------------------------------------- */
 
 void FixSPHGranContact::outline_chains(int a, int b)
@@ -937,7 +954,10 @@ void FixSPHGranContact::outline_chains(int a, int b)
     size_t end = run;
     while (end < near.size() && near[end].disk == near[run].disk) end++;
     const int nearest = near[run].j;
-    if (near[run].distance_sq < touch * touch) {
+    // sides one: a pair's overlap is integrated along the disk of the lower
+    // ID only (the same choice on every rank)
+    if (near[run].distance_sq < touch * touch &&
+        (model->both_sides || near[run].disk > molecule[a])) {
       const double nx = rim_normal[nearest][1], ny = rim_normal[nearest][2];
       std::vector<ChainCandidate> &chain = chain_rim;
       chain.clear();
@@ -957,6 +977,12 @@ void FixSPHGranContact::outline_chains(int a, int b)
                    "Fix sphgran/contact: a rim segment of disk {} meets {} rim particles of disk "
                    "{} (at most {}): the outline law needs disks of similar particle spacings",
                    molecule[a], chain.size(), near[run].disk, (int) OUTLINE_MAX_CHAIN);
+      // a chain of fewer than 4 has no segment with both neighbours
+      if (chain.size() < 4) {
+        run = end;
+        continue;
+      }
+      segment_j.push_back((int) chain.size());
       for (const ChainCandidate &link : chain) segment_j.push_back(link.j);
     }
     run = end;
@@ -1003,8 +1029,10 @@ void FixSPHGranContact::post_force_outline()
 
 /* ----------------------------------------------------------------------
    each owned segment's overlap with each foreign disk's outline, integrated
-   along the segment (sphgran_contact.h, penetrating_nodes) with half of the
-   Eq. 36/43 traction per unit length of area x d: at each node the force
+   along the segment (sphgran_contact.h, penetrating_nodes) with the Eq.
+   36/43 traction per unit length of area x d (sides one: only a segment
+   of the disk of the lower ID, with all of it; sides both: every segment,
+   with half): at each node the force
    on the segment's point x_t acts along the line from its nearest point
    x_u of the other curve, on the four particles of each curve by their
    weights; ghosts' shares return to their owners. One record per segment
@@ -1035,30 +1063,39 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
     // built when a disk first passes the cheap estimate below (most segments
     // near another disk's rim do not)
     std::optional<OutlineSegment> built_a;
+    // each chain: its length (4 to OUTLINE_MAX_CHAIN), then its particles
     for (int run = segment_first[s]; run < segment_first[s + 1];) {
-      const tagint disk = pair->particle(segment_j[run]).molecule;
-      int end = run;
-      while (end < segment_first[s + 1] && pair->particle(segment_j[end]).molecule == disk) end++;
-      const int *chain = &segment_j[run];
-      const int length = end - run;    // at most OUTLINE_MAX_CHAIN (outline_chains)
-      run = end;
-      if (length < 4) continue;
+      const int length = segment_j[run];
+      const int *chain = &segment_j[run + 1];
+      run += 1 + length;
+      const tagint disk = pair->particle(chain[0]).molecule;
       const double touching = 0.5 * (d_a + pair->particle_spacing(pair->particle(chain[0]).type));
-      Vec2 chain_x[OUTLINE_MAX_CHAIN];
-      for (int k = 0; k < length; k++)
-        chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
-      const OutlineChain outline_b(chain_x, length, model->smoothing_curve);
       // a cheap estimate first: the height of a and b over the tangent line
-      // of the nearest chain particle (its normal of the last build); the
+      // of their nearest chain particle (its normal of the last build); the
       // curve departs from that line by less than 0.1 d within half a spacing
-      auto height_of = [&](const Vec2 &p) {
-        const int nearest = nearest_chain_particle(p, chain_x, length);
-        const double *normal = rim_normal[chain[nearest]];
-        return (p.x - chain_x[nearest].x) * normal[1] + (p.y - chain_x[nearest].y) * normal[2];
-      };
-      if (std::min(height_of(curve_a[1]), height_of(curve_a[2])) >
-          touching + (RIM_SKIP + 0.1) * d_a)
-        continue;
+      Vec2 chain_x[OUTLINE_MAX_CHAIN];
+      int nearest[2] = {0, 0};
+      double nearest_sq[2] = {std::numeric_limits<double>::max(),
+                              std::numeric_limits<double>::max()};
+      for (int k = 0; k < length; k++) {
+        chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
+        for (int end = 0; end < 2; end++) {
+          const double dx = chain_x[k].x - curve_a[1 + end].x,
+                       dy = chain_x[k].y - curve_a[1 + end].y;
+          if (dx * dx + dy * dy < nearest_sq[end]) {
+            nearest_sq[end] = dx * dx + dy * dy;
+            nearest[end] = k;
+          }
+        }
+      }
+      double height[2];
+      for (int end = 0; end < 2; end++) {
+        const Vec2 &p = curve_a[1 + end], &q = chain_x[nearest[end]];
+        const double *normal = rim_normal[chain[nearest[end]]];
+        height[end] = (p.x - q.x) * normal[1] + (p.y - q.y) * normal[2];
+      }
+      if (std::min(height[0], height[1]) > touching + (RIM_SKIP + 0.1) * d_a) continue;
+      const OutlineChain outline_b(chain_x, length, model->smoothing_curve);
       if (!built_a) built_a.emplace(curve_a, model->smoothing_curve);
       const OutlineSegment &segment_a = *built_a;
       // the overlap of the point at t with the chain's curve, and the node's geometry
@@ -1117,7 +1154,8 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         deepest = std::max(deepest, overlap / d_a);
         if (traction <= 0.0) continue;
         const double push = model->outline_node_push(
-            traction, material, segment_a.line_weight(w[n], node.a.tangent), touching_kernel, 0.5);
+            traction, material, segment_a.line_weight(w[n], node.a.tangent), touching_kernel,
+            model->both_sides ? 0.5 : 1.0);
         const double fx = push * outward.x, fy = push * outward.y;    // on x_t
         for (int m = 0; m < 4; m++) {
           rim_force[parents[m]][0] += node.a.beta[m] * fx;

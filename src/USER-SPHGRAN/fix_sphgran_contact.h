@@ -165,6 +165,7 @@ class FixSPHGranContact : public Fix {
   // outline law (sphgran_contact.h, penetrating_nodes): per segment, the
   // rim particles of each foreign disk it may touch before the next build,
   // in the order of that disk's outline (counter-clockwise), in segment_j
+  // (each chain its length, then its particles)
   void outline_chains(int a, int b);
   struct ChainCandidate {
     int j;

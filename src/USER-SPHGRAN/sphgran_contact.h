@@ -217,8 +217,9 @@ inline double colour_force_coefficient(double traction, double contact_length, d
 // node_weight (a fraction of the segment) on a segment that carries
 // contact_length of outline: Eq. 43's traction x A_i x V_j W_ij with one
 // partner at the touching distance (volume x touching_kernel, as the colour
-// law weighs a particle), `share` of it (1/2 between two disks, whose
-// segments both carry it; 1 against a wall, which has no outline)
+// law weighs a particle), `share` of it (1/2 between two disks whose
+// segments both carry it, sides both; 1 where one side does, sides one and
+// against a wall, which has no outline)
 inline double outline_push(double traction, double contact_length, double node_weight,
                            double volume, double touching_kernel, double share)
 {
@@ -237,7 +238,11 @@ struct ContactModel {
   Law law = COLOUR;
   int rim_points = 0;              // colour law: points between neighbouring rim particles
   bool smoothing_curve = false;    // outline law: the B-spline curve (curve bspline)
-  double area_factor = 1.0;        // A_i / d_i
+  // outline law: both disks' segments integrate the overlap, each with half
+  // of the traction (sides both); else only those of the disk of the lower
+  // ID, with all of it (sides one)
+  bool both_sides = false;
+  double area_factor = 1.0;    // A_i / d_i
 
   // the rim segments carry the contact (rim points or the outline law)
   bool on_segments() const { return law == OUTLINE || (law == COLOUR && rim_points > 0); }
@@ -333,8 +338,10 @@ inline Vec2 catmull_rom_point(const Vec2 c[4], double t, double beta[4])
 // offset by d/2; two outlines overlap by (d_A + d_B)/2 - s, s the signed
 // distance (negative inside) of a point of A's curve from B's curve. Each
 // rim segment of A integrates the Eq. 36 traction of that overlap along
-// itself over the parts where it overlaps (penetrating_nodes), with half of
-// it (B's segments do the same against A); at each node the force acts on
+// itself over the parts where it overlaps (penetrating_nodes): A is the
+// disk of the lower ID, which carries all of it (as a mortar method
+// integrates the gap along one side), or, with sides both, each disk's
+// segments carry half against the other's curve; at each node the force acts on
 // the line through the point and its nearest point of B's curve, spread by
 // the curves' weights over the four particles of each (momenta exact; no
 // couple about a disk's centre beyond its curve's departure from a circle,
@@ -364,7 +371,7 @@ class OutlineSegment {
   // four particles; it passes inside the particles by shrink(t), which the
   // contact adds to the surface's offset
   explicit OutlineSegment(const Vec2 c[4], bool smoothing = false) :
-      origin(c[1]), smoothing(smoothing)
+      origin(c[1]), smoothing(smoothing), end_shrink{0.0, 0.0}, curve_length(-1.0)
   {
     chord = {c[2].x - c[1].x, c[2].y - c[1].y};
     length = std::sqrt(dot(chord, chord));
@@ -573,12 +580,14 @@ class OutlineSegment {
     first = {chord.x + slope * normal.x, chord.y + slope * normal.y};
   }
 
+  // no initialisers: OutlineChain holds an array of segments that it builds
+  // only when asked for, so that default construction costs nothing
   Vec2 origin, chord, normal, relative[4];
   double length, kappa[2], end_root[2];
-  bool smoothing = false;
-  double end_shrink[2] = {0.0, 0.0};
-  Vec2 power[4];                         // the B-spline in powers of t, relative to origin
-  mutable double curve_length = -1.0;    // its length, once a node asks (line_weight)
+  bool smoothing;
+  double end_shrink[2];
+  Vec2 power[4];                  // the B-spline in powers of t, relative to origin
+  mutable double curve_length;    // its length, once a node asks (line_weight)
 };
 
 // the point of the outline through c[0..3] at t, its derivative in t and
