@@ -3,8 +3,8 @@
 # (392 disks x 61 particles, every disk pressing on six others): in.packing
 # with each contact law (colour-rim2: the colour law with rim_points 2;
 # outline: the outline law; outline-bspline: with curve bspline;
-# outline-bspline-both: that with sides both, the overlap integrated along
-# both disks of a pair) and
+# outline-bspline-one: that with sides one, the overlap integrated along
+# one disk of a pair) and
 # in.packing-free (SPH alone), interleaved, REPEATS
 # runs of STEPS steps each on 1 rank; prints the median loop and Modify
 # times (fix sphgran/integrate, plus fix sphgran/contact where present) and
@@ -17,7 +17,7 @@ lmp=$(realpath "$1")
 repeats=${2:-3}
 steps=${3:-200}
 cd "$(dirname "$0")/throughput"
-laws=(colour colour-rim2 outline outline-bspline outline-bspline-both central average free)
+laws=(colour colour-rim2 outline outline-bspline outline-bspline-one central average free)
 declare -A loops modifies
 for ((r = 0; r < repeats; r++)); do
   for law in "${laws[@]}"; do
@@ -25,8 +25,8 @@ for ((r = 0; r < repeats; r++)); do
       out=$("$lmp" -in in.packing-free -var steps "$steps" -log none)
     elif [ "$law" = colour-rim2 ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal colour -var rim_points 2 -log none)
-    elif [ "$law" = outline-bspline-both ]; then
-      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "sides both" -log none)
+    elif [ "$law" = outline-bspline-one ]; then
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "sides one" -log none)
     elif [ "$law" = outline-bspline ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -log none)
     else

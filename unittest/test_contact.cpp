@@ -314,12 +314,15 @@ TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
 // impact speed and deflect within 5% of frictionless rigid circles with
 // the measured restitution (the criteria of the smooth contact; measured
 // values in doc/fix_sphgran_contact.rst).
-// The same with the B-spline curve (curve bspline).
+// The same with the B-spline curve (curve bspline), and with the overlap
+// integrated along one disk only (sides one, at 61 particles).
 TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
 {
-    for (const std::string curve : {"", " curve bspline"})
+    for (const std::string curve : {"", " curve bspline", " curve bspline sides one"})
         for (int particles : {61, 127})
             for (double offset : {0.2, 0.4, 0.6}) {
+                const bool one_side = curve.find("sides one") != std::string::npos;
+                if (one_side && particles != 61) continue;
                 const Oblique o = oblique_collision(particles, "outline" + curve, offset);
                 const std::string where =
                     std::to_string(particles) + " " + std::to_string(offset) + curve;
@@ -330,7 +333,9 @@ TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
                 EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.05) << where;
                 ::testing::Test::RecordProperty("outline_rim_speed_" + std::to_string(particles) +
                                                     "_" + std::to_string((int)(10 * offset)) +
-                                                    (curve.empty() ? "" : "_bspline"),
+                                                    (curve.empty() ? ""
+                                                     : one_side    ? "_bspline_one_side"
+                                                                   : "_bspline"),
                                                 as_text(o.rim_speed));
             }
 }
@@ -374,12 +379,12 @@ RestingPair resting_pair(int particles, double distance, double turn,
 // outline law's B-spline curve (curve bspline) is a circle only to its
 // ripple: the criteria of rim points, torque below 0.01 F_n R and F_n within
 // 10% (measured in doc/fix_sphgran_contact.rst), whether the overlap is
-// integrated along one disk (the default, sides one) or both (sides both).
+// integrated along both disks (the default, sides both) or one (sides one).
 TEST(Contact, ColourLawRegistrationScan)
 {
     for (const std::string options :
          {"", "rim_points 2", "normal outline", "normal outline curve bspline",
-          "normal outline curve bspline sides both"})
+          "normal outline curve bspline sides one"})
         for (int particles : {19, 37, 61, 127}) {
             const bool outline = options == "normal outline";
             if (particles < 61 && options.find("normal outline") == std::string::npos) continue;
@@ -411,8 +416,8 @@ TEST(Contact, ColourLawRegistrationScan)
                 if (rim_points) EXPECT_LE(worst_torque, 0.01) << where;
                 if (outline) {
                     // the outline is the rim's circle itself: what remains is the
-                    // quadrature of the overlap's ends (measured <= 1e-11 F_n R
-                    // along one disk, 1e-5 along both with sides both)
+                    // quadrature of the overlap's ends (measured <= 1e-5 F_n R at 19
+                    // particles, 3e-6 from 37 on; 1.1e-11 along one disk, sides one)
                     EXPECT_LE(worst_torque, 1e-5) << where;
                     EXPECT_LE(worst_ratio, 1e-5) << where;
                     EXPECT_GT(*range.first / mean, 1.0 - 1e-4) << where;

@@ -203,11 +203,11 @@ TEST(BadInput, ContactWallAndCyclic)
                  "curve bspline shapes the outline law's curve; use it with normal outline");
     expect_error(scene, "fix c all sphgran/contact normal outline curve spline",
                  "curve must be 'circles'.*or 'bspline'");
-    expect_error(scene, "fix c all sphgran/contact sides both",
+    expect_error(scene, "fix c all sphgran/contact sides one",
                  "sides chooses which disks' segments carry the outline law; use it with normal "
                  "outline");
     expect_error(scene, "fix c all sphgran/contact normal outline sides two",
-                 "sides must be 'one'.*or 'both'");
+                 "sides must be 'both'.*or 'one'");
     // 7-particle disks have no rim segments: the outline law would have gaps
     auto hexagons = disk_scene(7, "");
     hexagons.insert(hexagons.end(),

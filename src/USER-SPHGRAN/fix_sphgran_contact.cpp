@@ -132,9 +132,9 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "sides") == 0) {
       model->both_sides = one_of_two(
           "one", "both",
-          "Fix sphgran/contact: sides must be 'one' (the segments of the disk of the lower ID "
-          "integrate the overlap, the default) or 'both' (both disks' segments, each with half "
-          "of the traction), not {}");
+          "Fix sphgran/contact: sides must be 'both' (both disks' segments integrate the "
+          "overlap, each with half of the traction, the default) or 'one' (the segments of the "
+          "disk of the lower ID, with all of it), not {}");
       sides_given = true;
       iarg += 2;
       continue;
@@ -1030,9 +1030,9 @@ void FixSPHGranContact::post_force_outline()
 /* ----------------------------------------------------------------------
    each owned segment's overlap with each foreign disk's outline, integrated
    along the segment (sphgran_contact.h, penetrating_nodes) with the Eq.
-   36/43 traction per unit length of area x d (sides one: only a segment
-   of the disk of the lower ID, with all of it; sides both: every segment,
-   with half): at each node the force
+   36/43 traction per unit length of area x d (sides both: every segment,
+   with half; sides one: only a segment of the disk of the lower ID, with
+   all of it): at each node the force
    on the segment's point x_t acts along the line from its nearest point
    x_u of the other curve, on the four particles of each curve by their
    weights; ghosts' shares return to their owners. One record per segment

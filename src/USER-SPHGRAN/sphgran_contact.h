@@ -241,7 +241,7 @@ struct ContactModel {
   // outline law: both disks' segments integrate the overlap, each with half
   // of the traction (sides both); else only those of the disk of the lower
   // ID, with all of it (sides one)
-  bool both_sides = false;
+  bool both_sides = true;
   double area_factor = 1.0;    // A_i / d_i
 
   // the rim segments carry the contact (rim points or the outline law)
@@ -338,10 +338,10 @@ inline Vec2 catmull_rom_point(const Vec2 c[4], double t, double beta[4])
 // offset by d/2; two outlines overlap by (d_A + d_B)/2 - s, s the signed
 // distance (negative inside) of a point of A's curve from B's curve. Each
 // rim segment of A integrates the Eq. 36 traction of that overlap along
-// itself over the parts where it overlaps (penetrating_nodes): A is the
-// disk of the lower ID, which carries all of it (as a mortar method
-// integrates the gap along one side), or, with sides both, each disk's
-// segments carry half against the other's curve; at each node the force acts on
+// itself over the parts where it overlaps (penetrating_nodes), with half of
+// it, B's segments doing the same against A (or, with sides one, only the
+// disk of the lower ID, with all of it, as a mortar method integrates the
+// gap along one side); at each node the force acts on
 // the line through the point and its nearest point of B's curve, spread by
 // the curves' weights over the four particles of each (momenta exact; no
 // couple about a disk's centre beyond its curve's departure from a circle,
