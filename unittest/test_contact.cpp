@@ -744,6 +744,10 @@ TEST(Collision, OneRankAndTwoRanksAgree)
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline"), "outline");
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline"),
                                  "outline_bspline");
+    // sides one: every rank picks the same side (the disk of the lower ID)
+    one_rank_and_two_ranks_agree(
+        two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline sides one"),
+        "outline_bspline_one_side");
 }
 
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing
