@@ -88,6 +88,12 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
 
   bool sides_given = false;
   int iarg = 3;
+  // a keyword of two words: false for the first, true for the second
+  auto one_of_two = [&](const char *first, const char *second, const char *message) {
+    if (strcmp(arg[iarg + 1], first) == 0) return false;
+    if (strcmp(arg[iarg + 1], second) != 0) error->all(FLERR, message, arg[iarg + 1]);
+    return true;
+  };
   while (iarg < narg) {
     if (iarg + 1 >= narg)
       error->all(FLERR, "Fix sphgran/contact: keyword {} needs a value", arg[iarg]);
@@ -115,12 +121,6 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
-    // a keyword of two words: false for the first, true for the second
-    auto one_of_two = [&](const char *first, const char *second, const char *message) {
-      if (strcmp(arg[iarg + 1], first) == 0) return false;
-      if (strcmp(arg[iarg + 1], second) != 0) error->all(FLERR, message, arg[iarg + 1]);
-      return true;
-    };
     if (strcmp(arg[iarg], "curve") == 0) {
       model->smoothing_curve = one_of_two(
           "circles", "bspline",
@@ -1074,20 +1074,10 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       // of their nearest chain particle (its normal of the last build); the
       // curve departs from that line by less than 0.1 d within half a spacing
       Vec2 chain_x[OUTLINE_MAX_CHAIN];
-      int nearest[2] = {0, 0};
-      double nearest_sq[2] = {std::numeric_limits<double>::max(),
-                              std::numeric_limits<double>::max()};
-      for (int k = 0; k < length; k++) {
+      for (int k = 0; k < length; k++)
         chain_x[k] = {pair->particle(chain[k]).x, pair->particle(chain[k]).y};
-        for (int end = 0; end < 2; end++) {
-          const double dx = chain_x[k].x - curve_a[1 + end].x,
-                       dy = chain_x[k].y - curve_a[1 + end].y;
-          if (dx * dx + dy * dy < nearest_sq[end]) {
-            nearest_sq[end] = dx * dx + dy * dy;
-            nearest[end] = k;
-          }
-        }
-      }
+      int nearest[2];
+      nearest_chain_particles<2>(curve_a + 1, chain_x, length, nearest);
       double height[2];
       for (int end = 0; end < 2; end++) {
         const Vec2 &p = curve_a[1 + end], &q = chain_x[nearest[end]];

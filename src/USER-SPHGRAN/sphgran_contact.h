@@ -661,6 +661,25 @@ class OutlineChain {
   mutable bool built[OUTLINE_MAX_CHAIN];
 };
 
+// the nearest chain particle of each of N points, in one pass over the chain
+template <int N>
+void nearest_chain_particles(const Vec2 *points, const Vec2 *chain, int length, int nearest[N])
+{
+  double nearest_sq[N];
+  for (int n = 0; n < N; n++) {
+    nearest[n] = 0;
+    nearest_sq[n] = std::numeric_limits<double>::max();
+  }
+  for (int k = 0; k < length; k++)
+    for (int n = 0; n < N; n++) {
+      const double dx = chain[k].x - points[n].x, dy = chain[k].y - points[n].y;
+      if (dx * dx + dy * dy < nearest_sq[n]) {
+        nearest_sq[n] = dx * dx + dy * dy;
+        nearest[n] = k;
+      }
+    }
+}
+
 // The point of a chain's curve nearest to p. The chain is a disk's rim
 // particles in the order of its outline (counter-clockwise, length >= 4);
 // its curve is the outline through them (OutlineSegment). first (in/out) picks the
@@ -670,20 +689,6 @@ class OutlineChain {
 // along the line from q to p that points out of the disk (the disk's
 // outward normal at q where q is p's foot); signed_distance of p along it
 // (negative inside). False where the nearest point lies beyond the chain.
-inline int nearest_chain_particle(const Vec2 &p, const Vec2 *chain, int length)
-{
-  int nearest = 0;
-  double nearest_sq = std::numeric_limits<double>::max();
-  for (int k = 0; k < length; k++) {
-    const double dx = chain[k].x - p.x, dy = chain[k].y - p.y;
-    if (dx * dx + dy * dy < nearest_sq) {
-      nearest_sq = dx * dx + dy * dy;
-      nearest = k;
-    }
-  }
-  return nearest;
-}
-
 struct ChainPoint {
   Vec2 q, outward, tangent;    // tangent: the curve's derivative in u at q
   double beta[4];
@@ -699,7 +704,8 @@ inline bool nearest_on_chain(const Vec2 &p, const OutlineChain &outline, ChainPo
   const int length = outline.length;
   int first = out.first;
   if (first < 0) {
-    const int nearest = nearest_chain_particle(p, chain, length);
+    int nearest;
+    nearest_chain_particles<1>(&p, chain, length, &nearest);
     const Vec2 &ahead = chain[std::min(nearest + 1, length - 1)],
                &behind = chain[std::max(nearest - 1, 0)];
     const double side = (p.x - chain[nearest].x) * (ahead.x - behind.x) +
