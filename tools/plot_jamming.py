@@ -159,7 +159,8 @@ def onset(series, cycle=1):
 
 
 def held_states(series):
-    """Means over the compressed (stage 2) and expanded (stage 4) holds."""
+    """Means over the compressed (stage 2) and expanded (stage 4) holds, and
+    the spin over the first and the last fifth of each."""
     rows = []
     for c in sorted(set(int(c) for c in series["cycle"]) - {0}):
         for stage in (2, 4):
@@ -167,6 +168,12 @@ def held_states(series):
             if mask.sum() < 2:
                 continue
             mean = {k: float(np.mean(v[mask])) for k, v in series.items()}
+            if "disk_spin" in series:
+                # a frictionless packing has no torque to stop a disk's spin:
+                # whether the hold keeps or loses what the stage before left
+                spin = series["disk_spin"][mask]
+                fifth = max(len(spin) // 5, 1)
+                mean["spin_start"], mean["spin_end"] = float(spin[:fifth].mean()), float(spin[-fifth:].mean())
             rows.append((c, stage, mean))
     return rows
 
@@ -268,7 +275,8 @@ def report(run):
         walls = m["p_walls"] if m["p_walls"] else float("nan")
         extra = f", psi6 {m['psi6']:.3f}" if "psi6" in m else ""
         if "disk_speed" in m:
-            extra += f", disk speed {m['disk_speed']:.2f} m/s, spin {m['disk_spin']:.2f} m/s"
+            extra += (f", disk speed {m['disk_speed']:.2f} m/s, spin {m['disk_spin']:.2f} m/s "
+                      f"({m['spin_start']:.3f} -> {m['spin_end']:.3f} from the hold's first to its last fifth)")
         print(f"{run.label}: cycle {c} {STAGES[stage]} ({'compressed' if stage == 2 else 'expanded'}): "
               f"phi {m['phi']:.4f}, P walls {m['p_walls'] / 1e6:.3f} MPa, contacts {m['p_contacts'] / 1e6:.3f} "
               f"({m['p_contacts'] / walls:.3f}), contacts + kinetic {m['p_total'] / 1e6:.3f} "
