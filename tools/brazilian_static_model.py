@@ -42,6 +42,21 @@ Variants (each a candidate cure):
                       rings near the centre, no seam between a hexagonal core
                       and the rings (the first ring is then the centre's six
                       nearest particles)
+  --equilibrium-penalty ALPHA
+                      a penalty on the residual of the equilibrium equations at
+                      every particle but the rim's, alpha h^2 / (2 M) sum_i V_i
+                      |r_i|^2 with r_i = mu lap u + (lambda + mu) grad div u from
+                      the quadratic fit's second derivatives and M = lambda + 2 mu
+                      (Beissel & Belytschko's stabilised nodal integration, 1996):
+                      zero for every solution of elasticity, so it does not bias
+                      the smooth field as hourglass control does, and it sees the
+                      odd-even mode the first derivatives miss
+  --fem               not SPH: linear triangles on the Delaunay triangulation of the
+                      same particles, the same loads, each node's stress the area-
+                      weighted mean of its triangles', against the closed form of
+                      the polygon through the rim particles (radius rings dp, not
+                      R: the triangles end there): what a standard discretisation
+                      with these nodes gives
   --ring-modes        per ring: the radial displacement's mean and cos 2 theta
                       parts, and the tangential one's sin 2 theta part, over
                       r and over the closed form's centre strain (a linear
@@ -50,7 +65,8 @@ Variants (each a candidate cure):
 Usage: brazilian_static_model.py [--particles 61 127] [--plain] [--volumes annulus]
                                  [--hexagonal-core 2] [--uniform-stress]
                                  [--hourglass 5 --hourglass-order 0] [--spread 30]
-                                 [--ring-modes] [--relaxed 1.2]
+                                 [--ring-modes] [--relaxed 1.2] [--equilibrium-penalty 0.3]
+                                 [--fem]
 """
 import argparse
 import math
@@ -266,13 +282,18 @@ def hourglass_stiffness(points, volumes, weights, h, alpha, order=1):
     return k
 
 
+def plane_strain_hooke():
+    """(sigma_xx, sigma_yy, sigma_xy) from (eps_xx, eps_yy, 2 eps_xy): the EOS
+    bulk modulus rho0 c^2 and G"""
+    lame = RHO0 * SOUND ** 2 - 2 * SHEAR / 3
+    return np.array([[lame + 2 * SHEAR, lame, 0], [lame, lame + 2 * SHEAR, 0], [0, 0, SHEAR]])
+
+
 def elastic_operator(points, volumes, weights):
     """the strain operator (eps_xx, eps_yy, 2 eps_xy per particle from u), plane-strain
     Hooke with the EOS bulk modulus and G, and the stiffness sum_i V_i S_i^T C S_i"""
     n = len(points)
-    bulk = RHO0 * SOUND ** 2
-    lame = bulk - 2 * SHEAR / 3
-    hooke = np.array([[lame + 2 * SHEAR, lame, 0], [lame, lame + 2 * SHEAR, 0], [0, 0, SHEAR]])
+    hooke = plane_strain_hooke()
     strain = np.zeros((3 * n, 2 * n))
     for i, (near, c) in enumerate(weights):
         for k, j in enumerate(near):
@@ -332,12 +353,69 @@ def ring_modes(points, spacing, rings, u, hooke, exact):
     return rows
 
 
+def equilibrium_penalty_stiffness(points, volumes, h, hooke, spacing, rings, alpha):
+    """alpha h^2 / M sum_i V_i R_i^T R_i over the particles inside the rim, R_i
+    the rows of the residual mu lap u + (lambda + mu) grad div u at i"""
+    n = len(points)
+    lame, shear = hooke[0, 1], hooke[2, 2]
+    modulus = lame + 2 * shear
+    radius = np.hypot(points[:, 0], points[:, 1])
+    k = np.zeros((2 * n, 2 * n))
+    for i, (near, rows) in enumerate(quadratic_fits(points, volumes, h)):
+        if radius[i] > (rings - 0.5) * spacing:
+            continue    # the rim carries the loads: its residual is the load
+        u_xx, u_xy, u_yy = 2 * rows[2], rows[3], 2 * rows[4]
+        residual = np.zeros((2, 2 * n))
+        for row, column, weight in ((0, 0, modulus * u_xx + shear * u_yy), (0, 1, (lame + shear) * u_xy),
+                                    (1, 1, shear * u_xx + modulus * u_yy), (1, 0, (lame + shear) * u_xy)):
+            residual[row, 2 * near + column] += weight
+            residual[row, 2 * i + column] -= weight.sum()
+        k += alpha * h * h / modulus * volumes[i] * residual.T @ residual
+    return k
+
+
+def fem_centre_errors(points, spacing, rings):
+    """linear triangles on the particles (their Delaunay triangulation): the
+    centre node's and the first ring's stresses against the closed form of
+    the disk of radius rings dp (the polygon the triangles fill)"""
+    import matplotlib.tri
+    n = len(points)
+    hooke = plane_strain_hooke()
+    stiffness = np.zeros((2 * n, 2 * n))
+    elements = []
+    for corners in matplotlib.tri.Triangulation(points[:, 0], points[:, 1]).triangles:
+        x = points[corners]
+        signed = 0.5 * ((x[1, 0] - x[0, 0]) * (x[2, 1] - x[0, 1]) - (x[2, 0] - x[0, 0]) * (x[1, 1] - x[0, 1]))
+        area = abs(signed)
+        dn_dx = np.array([x[1, 1] - x[2, 1], x[2, 1] - x[0, 1], x[0, 1] - x[1, 1]]) / (2 * signed)
+        dn_dy = np.array([x[2, 0] - x[1, 0], x[0, 0] - x[2, 0], x[1, 0] - x[0, 0]]) / (2 * signed)
+        strain = np.zeros((3, 6))
+        strain[0, 0::2], strain[1, 1::2] = dn_dx, dn_dy
+        strain[2, 0::2], strain[2, 1::2] = dn_dy, dn_dx
+        dofs = np.ravel([[2 * c, 2 * c + 1] for c in corners])
+        stiffness[np.ix_(dofs, dofs)] += area * strain.T @ hooke @ strain
+        elements.append((corners, dofs, strain, area))
+    load, exact = pole_loads(points, spacing, rings, 0.0)
+    u = np.linalg.lstsq(stiffness, load, rcond=None)[0]
+    nodal, area_sum = np.zeros((n, 3)), np.zeros(n)
+    for corners, dofs, strain, area in elements:
+        nodal[corners] += area * (hooke @ strain @ u[dofs])
+        area_sum[corners] += area
+    nodal /= area_sum[:, None]
+    exact = exact * (rings + 0.5) / rings    # F / (pi D) with D = 2 rings dp
+    radius = np.hypot(points[:, 0], points[:, 1])
+    ring = np.argsort(radius)[1:7]
+    return nodal[np.argmin(radius), :2] / exact - 1, nodal[ring, :2].mean(axis=0) / exact - 1
+
+
 def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1,
-                  rings=0, spread=0.0, modes=False):
+                  rings=0, spread=0.0, modes=False, penalty=0.0):
     n = len(points)
     strain, hooke, stiffness = elastic_operator(points, volumes, weights)
     if hourglass > 0.0:
         stiffness += hourglass_stiffness(points, volumes, weights, h, hourglass, hourglass_order)
+    if penalty > 0.0:
+        stiffness += equilibrium_penalty_stiffness(points, volumes, h, hooke, spacing, rings, penalty)
     load, exact = pole_loads(points, spacing, rings, spread)
     u = np.linalg.lstsq(stiffness, load, rcond=None)[0]
     stress = (strain @ u).reshape(n, 3) @ hooke.T
@@ -365,6 +443,8 @@ def main(argv=None):
     parser.add_argument("--ring-modes", action="store_true")
     parser.add_argument("--relaxed", type=float, default=0.0, metavar="REACH")
     parser.add_argument("--h-ratio", type=float, default=1.5, metavar="H_OVER_DP")
+    parser.add_argument("--equilibrium-penalty", type=float, default=0.0, metavar="ALPHA")
+    parser.add_argument("--fem", action="store_true")
     args = parser.parse_args(argv)
     print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)"
           "   softest deformations")
@@ -373,6 +453,11 @@ def main(argv=None):
         points, spacing = ring_disk(rings, not args.plain, args.hexagonal_core)
         if args.relaxed > 0.0:
             points = relaxed_interior(points, spacing, rings, args.relaxed)
+        if args.fem:
+            centre, ring = fem_centre_errors(points, spacing, rings)
+            print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  "
+                  f"{100 * ring[1]:+7.1f}%   (linear triangles)")
+            continue
         volumes = np.full(len(points), math.pi * RADIUS ** 2 / len(points))
         if args.volumes == "annulus":
             volumes = np.full(len(points), math.pi * spacing ** 2 / 3)
@@ -383,7 +468,7 @@ def main(argv=None):
             weights = uniform_stress_weights(points, volumes, h, weights)
         centre, ring, softest, modes = centre_errors(points, spacing, volumes, weights, h, args.hourglass,
                                                      args.hourglass_order, rings, args.spread,
-                                                     args.ring_modes)
+                                                     args.ring_modes, args.equilibrium_penalty)
         print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  "
               f"{100 * ring[1]:+7.1f}%   " + " ".join(f"{v:.4f}" for v in softest))
         for k, breathing, radial, tangential in modes:
