@@ -10,8 +10,9 @@ total Lagrangian forms share it at small strain), plane-strain Hooke with the
 EOS bulk modulus rho0 c^2 and G, the forces of the corrected momentum
 equation f_i = sum_j V_i V_j (sigma_i c_ij - sigma_j c_ji); two forces F/2 on
 the two top particles and on the two bottom ones. It solves K u = f and
-prints the centre particle's and its first ring's stresses against the
-two-point closed form (examples/brazilian/README.md).
+prints the centre particle's stresses against the two-point closed form at
+the centre, and its first ring's mean against the same mean of the exact
+field (tools/brazilian.py, disk_stress; examples/brazilian/README.md).
 
 Variants (each a candidate cure):
   --volumes annulus   each particle's volume its ring's annulus share (the
@@ -34,7 +35,7 @@ Variants (each a candidate cure):
                       delta from the quadratic fit's prediction of u_j - u_i
   --spread DEGREES    the load spread over the rim particles within DEGREES of
                       each pole (weights cos^2), against the closed form of
-                      that load (a superposition of two-point loads)
+                      that load (the superposition of its forces' Flamant fields)
   --h-ratio H_OVER_DP the smoothing length over the spacing (1.5, the decks')
   --relaxed REACH     the interior particles (all but the centre and the rim)
                       moved to rest under a soft repulsion of range REACH dp
@@ -73,7 +74,8 @@ import math
 
 import numpy as np
 
-RADIUS = 3.026e-3
+from brazilian import RADIUS, disk_stress
+
 RHO0, SOUND, SHEAR = 11340.0, 1190.0, 5.6e9
 
 
@@ -310,9 +312,9 @@ def elastic_operator(points, volumes, weights):
 def pole_loads(points, spacing, rings, spread):
     """vertical forces summing to 1 on the rim particles within `spread` degrees
     of each pole, weights cos^2(pi a / 2 spread) of the angle a from the pole
-    (0: the two particles at each pole, F/2 each), and the closed form of the
-    centre stresses for that load over F / (pi D): the sum over the loaded
-    particles of their share times (2 cos 3a, -2 (2 cos a + cos 3a))"""
+    (0: the two particles at each pole, F/2 each), and that load as
+    brazilian.disk_stress takes it: (signed angle from the top pole, share)
+    of each loaded particle of the top"""
     n = len(points)
     radius = np.hypot(points[:, 0], points[:, 1])
     from_pole = np.arctan2(np.abs(points[:, 0]), np.abs(points[:, 1]))
@@ -326,10 +328,17 @@ def pole_loads(points, spacing, rings, spread):
     share = np.where(top, share / share[top].sum(), share / share[~top].sum())
     load = np.zeros(2 * n)
     load[1::2] = np.where(top, -share, share)
-    a = from_pole[top]
-    closed = np.array([(share[top] * 2 * np.cos(3 * a)).sum(),
-                       (share[top] * -2 * (2 * np.cos(a) + np.cos(3 * a))).sum()])
-    return load, closed / (math.pi * 2 * RADIUS)
+    loaded = np.where(top & (share > 0))[0]
+    return load, [(math.atan2(points[k, 0], points[k, 1]), share[k]) for k in loaded]
+
+
+def exact_readings(points, loads, radius=RADIUS):
+    """the exact field of the load (brazilian.disk_stress, F = 1) at the
+    centre and averaged over the centre's six nearest particles (the first
+    ring), as the model reads its own: (sigma_xx, sigma_yy) of each"""
+    ring = np.argsort(np.hypot(points[:, 0], points[:, 1]))[1:7]
+    centre = disk_stress(np.zeros((1, 2)), 1.0, loads, radius)[0, :2]
+    return centre, disk_stress(points[ring], 1.0, loads, radius)[:, :2].mean(axis=0)
 
 
 def ring_modes(points, spacing, rings, u, hooke, exact):
@@ -395,17 +404,17 @@ def fem_centre_errors(points, spacing, rings):
         dofs = np.ravel([[2 * c, 2 * c + 1] for c in corners])
         stiffness[np.ix_(dofs, dofs)] += area * strain.T @ hooke @ strain
         elements.append((corners, dofs, strain, area))
-    load, exact = pole_loads(points, spacing, rings, 0.0)
+    load, loads = pole_loads(points, spacing, rings, 0.0)
     u = np.linalg.lstsq(stiffness, load, rcond=None)[0]
     nodal, area_sum = np.zeros((n, 3)), np.zeros(n)
     for corners, dofs, strain, area in elements:
         nodal[corners] += area * (hooke @ strain @ u[dofs])
         area_sum[corners] += area
     nodal /= area_sum[:, None]
-    exact = exact * (rings + 0.5) / rings    # F / (pi D) with D = 2 rings dp
+    centre, ring_mean = exact_readings(points, loads, rings * spacing)
     radius = np.hypot(points[:, 0], points[:, 1])
     ring = np.argsort(radius)[1:7]
-    return nodal[np.argmin(radius), :2] / exact - 1, nodal[ring, :2].mean(axis=0) / exact - 1
+    return nodal[np.argmin(radius), :2] / centre - 1, nodal[ring, :2].mean(axis=0) / ring_mean - 1
 
 
 def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1,
@@ -416,7 +425,8 @@ def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourg
         stiffness += hourglass_stiffness(points, volumes, weights, h, hourglass, hourglass_order)
     if penalty > 0.0:
         stiffness += equilibrium_penalty_stiffness(points, volumes, h, hooke, spacing, rings, penalty)
-    load, exact = pole_loads(points, spacing, rings, spread)
+    load, loads = pole_loads(points, spacing, rings, spread)
+    exact, exact_ring = exact_readings(points, loads)
     u = np.linalg.lstsq(stiffness, load, rcond=None)[0]
     stress = (strain @ u).reshape(n, 3) @ hooke.T
     # the softest deformations the operator sees, past the 3 rigid motions
@@ -425,7 +435,7 @@ def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourg
     softest = singular[3:6] / singular[-1]
     radius = np.hypot(points[:, 0], points[:, 1])
     ring = np.argsort(radius)[1:7]    # the centre's six nearest: the first ring
-    return (stress[np.argmin(radius), :2] / exact - 1, stress[ring, :2].mean(axis=0) / exact - 1,
+    return (stress[np.argmin(radius), :2] / exact - 1, stress[ring, :2].mean(axis=0) / exact_ring - 1,
             softest, ring_modes(points, spacing, rings, u, hooke, exact) if modes else [])
 
 
@@ -446,7 +456,7 @@ def main(argv=None):
     parser.add_argument("--equilibrium-penalty", type=float, default=0.0, metavar="ALPHA")
     parser.add_argument("--fem", action="store_true")
     args = parser.parse_args(argv)
-    print("particles  centre xx   centre yy   ring xx   ring yy   (against the two-point closed form)"
+    print("particles  centre xx   centre yy   ring xx   ring yy   (against the exact field's same reading)"
           "   softest deformations")
     for n in args.particles:
         rings = round((math.sqrt(9 + 12 * (n - 1)) - 3) / 6)

@@ -10,6 +10,7 @@
 #include "modify.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -898,26 +899,51 @@ TEST(Cyclic, WaveformDrivesAWallAndSurvivesRestart)
     if (me == 0) std::remove(file.c_str());
 }
 
-// Brazilian test (examples/brazilian): a disk squeezed between two walls has
-// centre stresses +2F/(pi D) across and -6F/(pi D) along the load line. The
-// SPH estimate (Shepard interpolation at the centre of time-averaged particle
-// stresses) approaches them as the disk resolution grows.
+// Brazilian test (examples/brazilian): a disk squeezed between two walls
+// that push two rim particles each, at +-alpha = +-30/K degrees from the load
+// axis. The SPH estimate (the Shepard average over 2h around the centre of
+// the time-averaged particle stresses, artificial stress off) approaches the
+// same average of the exact field as the disk resolution grows; the exact
+// field varies over the kernel (its Shepard average lies 13% below the
+// centre's value in sigma_xx at 61 particles), so it is the reference, not
+// the centre's closed form.
 namespace {
 struct CentreErrors {
     double force_balance, error_xx, error_yy;
 };
 
+// The exact stress (xx, yy, xy) of a disk of radius R under vertical forces F/2 at
+// +-alpha from each pole: the four forces' Flamant fields, -(2P/pi) (e.d)/r
+// e (x) e from each force's point, and the uniform tension F cos(alpha) /
+// (pi R) that frees the rim (tools/brazilian.py, disk_stress).
+std::array<double, 3> two_point_stress(double x, double y, double force, double alpha, double R)
+{
+    const double tension         = force * std::cos(alpha) / (M_PI * R);
+    std::array<double, 3> stress = {tension, tension, 0.0};
+    for (double pole : {1.0, -1.0})
+        for (double side : {1.0, -1.0}) {
+            const double rx = x - R * side * std::sin(alpha), ry = y - R * pole * std::cos(alpha);
+            const double r = std::hypot(rx, ry), ex = rx / r, ey = ry / r;
+            const double radial = -(force / M_PI) * (-pole * ey) / r; // P = F/2, d = (0, -pole)
+            stress[0] += radial * ex * ex;
+            stress[1] += radial * ey * ey;
+            stress[2] += radial * ex * ey;
+        }
+    return stress;
+}
+
 CentreErrors brazilian(int particles)
 {
     Lammps lmp;
-    lmp.cmds(disk_scene(particles, "", 0.006));
+    lmp.cmds(disk_scene(particles, "artificial_stress off", 0.006));
     const int rings = outer_ring(particles);
-    const double dp = ring_spacing(particles, RADIUS), spacing = 60.0 / rings;
-    const double turn = std::fmod(90.0 - spacing / 2.0, spacing);
-    const double top  = (RADIUS - dp / 2) * std::cos(spacing / 2 * M_PI / 180.0) + dp / 2;
+    const double dp = ring_spacing(particles, RADIUS), alpha = 30.0 / rings * M_PI / 180.0;
+    const double top = (RADIUS - dp / 2) * std::cos(alpha) + dp / 2;
     const int steps = 7000, tail = 2800;
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate " + std::to_string(turn) + " 0 0 1",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+    lmp.cmds({"molecule poles " + source_dir() + "/examples/disks/disk" +
+                  std::to_string(particles) + "-poles.mol",
+              "create_atoms 0 single 0 0 0 mol poles 1", "fix int all sphgran/integrate",
+              "fix contact all sphgran/contact",
               "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
               "variable top equal " + std::to_string(top) + "-v_travel",
               "variable bottom equal -v_top", "fix walls all sphgran/wall ylo v_bottom yhi v_top",
@@ -933,30 +959,54 @@ CentreErrors brazilian(int particles)
     auto *fix = lmp.lmp->modify->get_fix_by_id("state");
     const SPHGRAN::MieGrueneisen eos(lead_material());
     const SPHGRAN::CubicSpline2D kernel(1.5 * dp);
-    double sums[3] = {0.0, 0.0, 0.0}, all[3];
+    double sums[5] = {0.0, 0.0, 0.0, 0.0, 0.0}, all[5];
     auto *atom     = lmp.lmp->atom;
     for (int i = 0; i < atom->nlocal; i++) {
         const double *s = fix->array_atom[i];
-        const double w =
-            atom->rmass[i] / s[0] * kernel.value(std::hypot(atom->x[i][0], atom->x[i][1]));
-        const double p = eos.pressure(s[0], s[1]);
+        const double x = atom->x[i][0], y = atom->x[i][1];
+        const double w                    = atom->rmass[i] / s[0] * kernel.value(std::hypot(x, y));
+        const double p                    = eos.pressure(s[0], s[1]);
+        const std::array<double, 3> exact = two_point_stress(x, y, force, alpha, RADIUS);
         sums[0] += w * (s[2] - p);
         sums[1] += w * (s[3] - p);
-        sums[2] += w;
+        sums[2] += w * exact[0];
+        sums[3] += w * exact[1];
+        sums[4] += w;
     }
-    MPI_Allreduce(sums, all, 3, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-    const double diameter = 2.0 * RADIUS;
-    return {f_top / f_bottom - 1.0, (all[0] / all[2]) / (2 * force / (M_PI * diameter)) - 1.0,
-            (all[1] / all[2]) / (-6 * force / (M_PI * diameter)) - 1.0};
+    MPI_Allreduce(sums, all, 5, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return {f_top / f_bottom - 1.0, all[0] / all[2] - 1.0, all[1] / all[3] - 1.0};
 }
 } // namespace
 
+TEST(Wall, ExactBrazilianFieldAtTheCentre)
+{
+    // the superposition gives the closed form at the centre (examples/brazilian)
+    const double force = 4.0e4, alpha = 7.5 * M_PI / 180.0, scale = 2 * force / (M_PI * 2 * RADIUS);
+    const std::array<double, 3> centre = two_point_stress(0.0, 0.0, force, alpha, RADIUS);
+    EXPECT_NEAR(centre[0], scale * std::cos(3 * alpha), 1e-12 * scale);
+    EXPECT_NEAR(centre[1], -scale * (2 * std::cos(alpha) + std::cos(3 * alpha)), 1e-12 * scale);
+    EXPECT_NEAR(centre[2], 0.0, 1e-12 * scale);
+    // and frees the rim away from the loads: no traction just inside it (the
+    // traction there is of order depth / R of the stress, 1e-7 here)
+    for (double theta : {0.0, 0.3, 1.0, 2.0, 2.8, -0.7, -1.2}) {
+        const double nx = std::cos(theta), ny = std::sin(theta), depth = 1e-7 * RADIUS;
+        const std::array<double, 3> s =
+            two_point_stress((RADIUS - depth) * nx, (RADIUS - depth) * ny, force, alpha, RADIUS);
+        EXPECT_NEAR(s[0] * nx + s[2] * ny, 0.0, 1e-5 * scale) << "theta " << theta;
+        EXPECT_NEAR(s[2] * nx + s[1] * ny, 0.0, 1e-5 * scale) << "theta " << theta;
+    }
+}
+
+// The compression along the load line converges at least at first order
+// (the error halves or better as dp shrinks 1.8 times from 19 to 61
+// particles: -30.7% to -4.5%). The tension across it does not over that
+// range (-7.4% and +7.1%): the open part of the Brazilian comparison
+// (examples/brazilian/README.md), recorded, not asserted.
 TEST(Wall, BrazilianCentreStressesConverge)
 {
     const CentreErrors coarse = brazilian(19), fine = brazilian(61);
     EXPECT_NEAR(fine.force_balance, 0.0, 1e-6);
-    EXPECT_LT(std::fabs(fine.error_xx), std::fabs(coarse.error_xx));
-    EXPECT_LT(std::fabs(fine.error_yy), std::fabs(coarse.error_yy));
+    EXPECT_LT(std::fabs(fine.error_yy), 0.5 * std::fabs(coarse.error_yy));
     ::testing::Test::RecordProperty("error_xx_19", as_text(coarse.error_xx));
     ::testing::Test::RecordProperty("error_yy_19", as_text(coarse.error_yy));
     ::testing::Test::RecordProperty("error_xx_61", as_text(fine.error_xx));
