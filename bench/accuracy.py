@@ -2,7 +2,8 @@
 """Speed against accuracy: for SPH disks of 7 to 127 particles (and the DEM
 twin where the measure applies), cost in core-seconds per simulated
 millisecond per disk against the error on
-  - the Brazilian test's centre stresses (examples/brazilian, closed form),
+  - the Brazilian test's stresses at the centre (examples/brazilian: the mean
+    of the centre particle's ring against the closed form's mean there),
   - the force-approach curve of a column of two disks squeezed between
     walls (examples/jamming-dem/in.calibrate, the finest SPH as reference),
   - P(phi) and Z(phi) of a small packing (100 disks) under one compression
@@ -150,14 +151,15 @@ def main(argv=None):
             simulated_ms = steps * 1e-7 * 1e3          # both decks step 1e-7 s
             cwd = os.getcwd()
             os.chdir(work)
-            force, _, ring = brazilian.centre_stresses(n)
+            force, sph, exact = brazilian.centre_stresses(n)
             os.chdir(cwd)
-            # against the closed form of the deck's two-point load, in units of the
-            # point load's 2F/(pi D) and 6F/(pi D) (at 7 particles the exact
-            # sigma_xx, cos 90 degrees, is zero)
-            exact = brazilian.two_point_centre_stress(force, n)
+            # the ring mean against the exact field's mean over the same six
+            # particles (the closed form of the deck's two-point load), in units
+            # of the point load's centre stresses 2F/(pi D) and 6F/(pi D) (at 7
+            # particles the exact centre sigma_xx, cos 90 degrees, is zero)
+            ring, exact_ring = sph[1], exact[1]
             scale = 2 * force / (math.pi * 2 * brazilian.RADIUS)
-            err_xx, err_yy = (ring[0] - exact[0]) / scale, (ring[1] - exact[1]) / (-3 * scale)
+            err_xx, err_yy = (ring[0] - exact_ring[0]) / scale, (ring[1] - exact_ring[1]) / (-3 * scale)
             rows.append(dict(method=f"SPH {n}", measure="brazilian", error=max(abs(err_xx), abs(err_yy)),
                              detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}% (ring mean, of the point load's)",
                              cost=seconds / simulated_ms))
