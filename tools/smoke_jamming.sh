@@ -94,5 +94,18 @@ grep -q "^fix  *contact all sphgran/contact normal outline rim_points 0 curve bs
   { echo "smoke_jamming: the deck's default is not the outline law with the B-spline curve" >&2; exit 1; }
 default_rows=$(grep -cv '^#' jamming.dat)
 [ "$default_rows" -gt 10 ] || { echo "smoke_jamming: only $default_rows rows with the default law" >&2; exit 1; }
+# the contact torques of three laws at the state the run stopped in
+stage_decks jamming in.torque
+state=$(ls restart.*.jamming)
+for law in "both:normal outline curve bspline" "one:normal outline curve bspline sides one" \
+  "circles:normal outline curve circles"; do
+  "$lmp" -in in.torque -var P 19 -var state "$state" -var law "${law#*:}" -var out "torque.${law%%:*}.dat" \
+    -log none -screen none
+done
+/usr/bin/python3 "$top/tools/contact_torques.py" both=torque.both.dat one=torque.one.dat circles=torque.circles.dat \
+  > torques.txt
+grep -q "^one: 100 disks, RMS torque .*, correlation with both +0\.[0-9]*" torques.txt &&
+  grep -q "^both: own error .* of its RMS torque, shared part" torques.txt ||
+  { echo "smoke_jamming: contact_torques.py printed no comparison" >&2; cat torques.txt >&2; exit 1; }
 
-echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures, an animation of $frames frames, a stiffer material refused, $default_rows rows with the default law"
+echo "smoke_jamming: $rows rows of SPH observables, $dem_rows of DEM, 4 figures, an animation of $frames frames, a stiffer material refused, $default_rows rows with the default law, its contact torques under three laws"
