@@ -8,7 +8,8 @@ millisecond per disk against the error on
     walls (examples/jamming-dem/in.calibrate, the finest SPH as reference),
   - P(phi) and Z(phi) of a small packing (100 disks) under one compression
     (examples/jamming, the finest SPH that runs as reference): the mean
-    relative difference over phi bins of 0.01 from 0.85 to 0.918.
+    relative difference of their averages over phi in bins of 0.01 from
+    0.85 to 0.918.
 The DEM twin has no stress inside a disk (no Brazilian point); on the
 force-approach curve it is the hooke line calibrated on the 19-particle
 disks, and its cost is the granular step of bench/scaling.csv.
@@ -62,16 +63,16 @@ def run(lmp, deck, work, variables):
 
 
 def packing_curve(series):
-    """Wall pressure and Z without rattlers of the first compression in phi bins."""
-    from plot_jamming import read_series
+    """Wall pressure and Z without rattlers of the first compression, each
+    averaged over phi in bins of 0.01 (plot_jamming.bin_means, as the
+    quasi-static check and the small-deformation ratio average)."""
+    from plot_jamming import bin_means, first_compression, read_series
 
     data = read_series(series)
-    mask = (data["cycle"] == 1) & (data["stage"] == 1)
     edges = np.arange(0.85, 0.9181, 0.01)
-    phi = data["phi"][mask]
-    p = [data["p_walls"][mask][(phi >= lo) & (phi < hi)].mean() for lo, hi in zip(edges[:-1], edges[1:])]
-    z = [data["z_nr"][mask][(phi >= lo) & (phi < hi)].mean() for lo, hi in zip(edges[:-1], edges[1:])]
-    return np.array(p), np.array(z)
+    phi, p = first_compression(data)
+    z = data["z_nr"][(data["cycle"] == 1) & (data["stage"] == 1)]
+    return bin_means(phi, p, edges), bin_means(phi, z, edges)
 
 
 def packing_rows(lmp, sizes, calibration):

@@ -25,7 +25,6 @@ within 2h of the centre (h = 1.5 dp, against the same average of the
 exact field); and plots the errors against the particles per disk.
 """
 import argparse
-import argparse
 import math
 import sys
 
