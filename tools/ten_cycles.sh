@@ -23,6 +23,8 @@ cycles=${CYCLES:-10}
 sph_args=${SPH_ARGS:--var normal colour -var rim_points 2}
 rim_points=$(echo "$sph_args" | sed -n 's/.*-var rim_points \([^ ]*\).*/\1/p')
 momentum=$(echo "$sph_args" | sed -n 's/.*-var momentum \([^ ]*\).*/\1/p')
+normal=$(echo "$sph_args" | sed -n 's/.*-var normal \([^ ]*\).*/\1/p')
+curve=$(echo "$sph_args" | sed -n 's/.*-var curve \([^ ]*\).*/\1/p')
 scene="-var N $n -var P $p -var cycles $cycles ${SCENE_ARGS:-}"
 speed=$(echo "$scene" | sed -n 's/.*-var speed \([^ ]*\).*/\1/p')
 # a run is repeated when the binary, a deck or the settings changed
@@ -42,7 +44,9 @@ mkdir -p "$out/calibration/jamming-dem"
   runs=$out/calibration
   if [ ! -f stamp ] || [ "$(cat stamp)" != "$stamp" ]; then
     stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
-    calibrate_twin "$lmp" "$p" "${speed:-0.75}" colour "${rim_points:-2}" "${momentum:-corrected}" circles
+    # the twin calibrated on the law the SPH runs use (the decks' defaults
+    # where SPH_ARGS names none: the outline law with the B-spline curve)
+    calibrate_twin "$lmp" "$p" "${speed:-0.75}" "${normal:-outline}" "${rim_points:-0}" "${momentum:-corrected}" "${curve:-bspline}"
     echo "$stamp" > stamp
   fi
 )
