@@ -41,6 +41,11 @@ def main(argv):
         return 2
     laws = [a.split("=", 1) for a in argv]
     torques = {label: read_torques(path) for label, path in laws}
+    if len({len(t) for t in torques.values()}) != 1:
+        print("contact_torques: the files hold different numbers of disks ("
+              + ", ".join(f"{label} {len(t)}" for label, t in torques.items())
+              + "): compare laws at one state of one run")
+        return 2
     first_label = laws[0][0]
     first = torques[first_label]
     for label, _ in laws:
