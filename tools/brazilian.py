@@ -78,14 +78,20 @@ def disk_stress(points, force, loads, radius=RADIUS):
     return stress
 
 
+def spline_shape(q):
+    """the cubic spline kernel of the pair style without its normalisation,
+    at q = r / h"""
+    q = np.asarray(q, dtype=float)
+    return np.where(q < 1, 2 / 3 - q ** 2 + q ** 3 / 2, np.where(q < 2, (2 - q) ** 3 / 6, 0.0))
+
+
 def readings(points, stress, spacing):
     """(sigma_xx, sigma_yy) of the particle nearest the centre, the mean of its
     six nearest neighbours, and the kernel average over 2h (h = 1.5 dp)"""
     distance = np.hypot(points[:, 0], points[:, 1])
     order = np.argsort(distance)
     h = 1.5 * spacing
-    q = np.hypot(*(points - points[order[0]]).T) / h
-    w = np.where(q < 1, 2 / 3 - q ** 2 + q ** 3 / 2, np.where(q < 2, (2 - q) ** 3 / 6, 0.0))
+    w = spline_shape(np.hypot(*(points - points[order[0]]).T) / h)
     return stress[order[0], :2], stress[order[1:7], :2].mean(axis=0), (w[:, None] * stress[:, :2]).sum(0) / w.sum()
 
 

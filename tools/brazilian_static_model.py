@@ -74,7 +74,7 @@ import math
 
 import numpy as np
 
-from brazilian import RADIUS, disk_stress
+from brazilian import RADIUS, disk_stress, spline_shape
 
 RHO0, SOUND, SHEAR = 11340.0, 1190.0, 5.6e9
 
@@ -126,8 +126,7 @@ def kernel(h):
     alpha = 15.0 / (7.0 * math.pi * h * h)
 
     def w(r):
-        q = r / h
-        return alpha * (2 / 3 - q * q + q ** 3 / 2) if q < 1 else (alpha * (2 - q) ** 3 / 6 if q < 2 else 0.0)
+        return alpha * float(spline_shape(r / h))
 
     def dw(r):
         q = r / h
