@@ -121,6 +121,35 @@ TEST(BadInput, ParticlesWithoutADisk)
     expect_error(scene, "run 0", "1 particles have no molecule ID");
 }
 
+// a lead template with another material's rho0 (a new user's steel disk):
+// every volume m / rho0 would be off by the density ratio, and the outline
+// law's rim detection with it
+TEST(BadInput, MassesMadeForAnotherDensity)
+{
+    auto scene = one_disk();
+    scene.push_back("fix int all sphgran/integrate");
+    scene[8] += " rho0 7850"; // pair_coeff
+    expect_error(scene, "run 0",
+                 "particles of type 1 have volumes m / rho0 = 1.5.* dp\\^2, outside 0.8-1.25 "
+                 "dp\\^2 .*tools/make_disk.py --rho0 7850");
+    auto light = one_disk();
+    light.push_back("fix int all sphgran/integrate");
+    light.push_back("set type 1 mass 1e-3");
+    expect_error(light, "run 0", "volumes m / rho0 = 0.19.* dp\\^2");
+}
+
+// a disk with no rim particle has no outline, and other disks would pass
+// through it unopposed
+TEST(BadInput, OutlineLawWithoutARim)
+{
+    auto scene = one_disk();
+    scene.push_back("fix int all sphgran/integrate");
+    scene.push_back("fix c all sphgran/contact normal outline threshold 0.2");
+    expect_error(scene, "run 0",
+                 "normal outline found 1 disks without rim particles \\(colour below threshold "
+                 "0.2\\)");
+}
+
 // two particles of a disk at one place (a doubled create_atoms line) are
 // named, not left to turn into NaN at the first kernel gradient
 TEST(BadInput, CoincidentParticles)
@@ -128,7 +157,7 @@ TEST(BadInput, CoincidentParticles)
     for (const std::string form : {"", "lagrangian total"}) {
         auto scene = one_disk(form);
         scene.push_back("create_atoms 1 single 0 0 0");
-        scene.push_back("set atom 62 mol 1 mass 1e-3");
+        scene.push_back("set atom 62 mol 1 mass 5.348e-3"); // a template particle's mass
         scene.push_back("fix int all sphgran/integrate");
         expect_error(scene, "run 0",
                      form.empty() ? "atoms [0-9]+ and [0-9]+ of disk 1 sit at the same position"

@@ -554,6 +554,28 @@ void FixSPHGranContact::detect_rim()
   comm->forward_comm(this, 3);
 }
 
+/* ----------------------------------------------------------------------
+   the number of disks none of whose particles detect_rim() put on the rim
+------------------------------------------------------------------------- */
+
+bigint FixSPHGranContact::disks_without_rim()
+{
+  tagint local_max = 0, ndisks = 0;
+  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
+  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  // per disk: its particles here, and its rim particles here
+  rim_census.assign(2 * (ndisks + 1), 0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    rim_census[2 * atom->molecule[i]] = 1;
+    if (rim_normal[i][0] != 0.0) rim_census[2 * atom->molecule[i] + 1] = 1;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, rim_census.data(), (int) rim_census.size(), MPI_INT, MPI_MAX, world);
+  bigint rimless = 0;
+  for (tagint disk = 1; disk <= ndisks; disk++)
+    if (rim_census[2 * disk] && !rim_census[2 * disk + 1]) rimless++;
+  return rimless;
+}
+
 void FixSPHGranContact::build_rim_segments()
 {
   double **x = atom->x;
@@ -1009,6 +1031,15 @@ void FixSPHGranContact::post_force_outline()
     for (int i = 0; i < atom->nlocal; i++)
       if (rim_normal[i][0] != 0.0 && energy_share[i] != 0.0) local_gaps++;
     MPI_Allreduce(&local_gaps, &gaps, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    // a disk without rim particles has no outline: others would pass through it
+    const bigint rimless = disks_without_rim();
+    if (rimless > 0)
+      error->all(FLERR,
+                 "Fix sphgran/contact: normal outline found {} disks without rim particles "
+                 "(colour below threshold {}) at step {}: the particles' volumes m / rho are too "
+                 "large for the threshold (check the masses against rho0) or the threshold is "
+                 "too low (default 0.875)",
+                 rimless, threshold, update->ntimestep);
     if (gaps > 0)
       error->all(FLERR,
                  "Fix sphgran/contact: normal outline found {} rim particles without two rim "

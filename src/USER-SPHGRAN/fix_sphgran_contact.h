@@ -144,8 +144,9 @@ class FixSPHGranContact : public Fix {
   // rim points (sphgran_contact.h, catmull_rom_weights): N per pair of
   // neighbouring rim particles; per segment its four particles (prev, a, b,
   // next, local or ghost) and the foreign particles near it, sorted by disk
-  double rim_reach;          // the farthest a rim neighbour may be; the list's extension
-  double largest_spacing;    // of all particle types
+  double rim_reach;               // the farthest a rim neighbour may be; the list's extension
+  double largest_spacing;         // of all particle types
+  std::vector<int> rim_census;    // per disk: has particles here, has rim particles here
   double
       *energy_share;    // per atom: 1, or 1 / (N + 1) on a rim with points (0 with the outline law)
   double **rim_force;     // per atom and ghost: the points' forces, until the reverse comm
@@ -158,6 +159,7 @@ class FixSPHGranContact : public Fix {
   template <class Visit>
   void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
   void detect_rim();
+  bigint disks_without_rim();
   void build_rim_segments();
   void rim_point_forces(double &ncontacts, double &couple, double &deepest);
   template <bool RECORD> void rim_point_pass(double &ncontacts, double &couple, double &deepest);

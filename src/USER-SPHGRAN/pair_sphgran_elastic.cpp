@@ -528,6 +528,7 @@ void PairSPHGranElastic::init_style()
                "Pair style sphgran/elastic: {} particles have zero mass; give the molecule "
                "template a Masses section or use 'set ... mass'",
                all_bad[1]);
+  check_reference_volumes();
 
   // pass 1 takes the half-step velocities of ghosts
   comm->ghost_velocity = 1;
@@ -705,6 +706,52 @@ void PairSPHGranElastic::set_reference_density()
 {
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->rho[i] <= 0.0) atom->rho[i] = materials[atom->type[i]].rho0;
+}
+
+/* ----------------------------------------------------------------------
+   a particle's volume m / rho0 is its share of its disk's area, about dp^2
+   (0.87 dp^2 on a hexagonal lattice, 1.01-1.05 dp^2 on the rings of
+   tools/make_disk.py); masses made for another density (a lead template
+   with a steel rho0) make every colour, volume and packing fraction wrong
+   by their ratio, and the boundary detection fails
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::check_reference_volumes()
+{
+  constexpr double LOWEST = 0.8, HIGHEST = 1.25;
+  struct {
+    double deviation;
+    int index;
+  } worst = {0.0, -1}, all_worst;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int type = atom->type[i];
+    const double ratio =
+        atom->rmass[i] / (materials[type].rho0 * particle_spacing(type) * particle_spacing(type));
+    const double deviation = std::fabs(std::log(ratio));
+    if (deviation > worst.deviation) worst = {deviation, i};
+  }
+  double ratio = 1.0;
+  int type = 0;
+  if (worst.index >= 0) {
+    type = atom->type[worst.index];
+    ratio = atom->rmass[worst.index] /
+        (materials[type].rho0 * particle_spacing(type) * particle_spacing(type));
+  }
+  // the rank with the worst particle tells the others its type and ratio
+  worst.index = comm->me;
+  MPI_Allreduce(&worst, &all_worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  double message[2] = {ratio, (double) type};
+  MPI_Bcast(message, 2, MPI_DOUBLE, all_worst.index, world);
+  ratio = message[0];
+  type = (int) message[1];
+  if (ratio < LOWEST || ratio > HIGHEST)
+    error->all(FLERR,
+               "Pair style sphgran/elastic: particles of type {} have volumes m / rho0 = {:.4g} "
+               "dp^2, outside {}-{} dp^2 (a disk's particles share its area): their masses were "
+               "made for another density than this type's rho0 {:.6g}; make the molecule "
+               "template with tools/make_disk.py --rho0 {:.6g}, or set the masses with 'set "
+               "type {} mass'",
+               type, ratio, LOWEST, HIGHEST, materials[type].rho0, materials[type].rho0, type);
 }
 
 /* ---------------------------------------------------------------------- */

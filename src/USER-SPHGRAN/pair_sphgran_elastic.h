@@ -189,6 +189,7 @@ class PairSPHGranElastic : public Pair {
   void compute_forces(int, int);
   template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void compute_pair_forces();
   void set_reference_density();
+  void check_reference_volumes();
   void parse_coeff_values(int, int, char **, SPHGRAN::Material &, double &, double &);
 };
 
