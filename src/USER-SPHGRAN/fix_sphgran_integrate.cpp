@@ -317,9 +317,9 @@ void FixSPHGranIntegrate::check_state()
     warned = 1;
     if (comm->me == 0)
       error->warning(FLERR,
-                     "Fix sphgran/integrate: time step {:.4g} s is above the recommended {:.4g} s "
-                     "(cfl {} of the stable limit {:.4g} s)",
-                     update->dt, courant * stable_dt, courant, stable_dt);
+                     "Fix sphgran/integrate: time step {:.6g} s is above the recommended {:.6g} s "
+                     "(cfl {} of the stable limit {:.6g} s) at step {}",
+                     update->dt, courant * stable_dt, courant, stable_dt, update->ntimestep);
   }
 }
 
