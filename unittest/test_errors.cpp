@@ -111,6 +111,21 @@ TEST(BadInput, StylesUsedTogetherWrongly)
                   "pair_style sphgran/elastic", "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4",
                   "create_atoms 1 single 0 0 0", "mass 1 1.0", "fix int all nve"},
                  "run 0", "requires atom_style sphgran");
+    // a second integrator would move the particles twice a step, a second
+    // contact fix double every contact force
+    auto moved = with(one_disk(), {"fix int all sphgran/integrate", "group half id <= 30"});
+    expect_error(with(moved, {"fix twice half nve"}), "run 0",
+                 "fix twice \\(nve\\) also moves 30 of its particles");
+    auto pressed = with(moved, {"fix c1 all sphgran/contact normal outline"});
+    expect_error(with(pressed, {"fix c2 all sphgran/contact"}), "run 0",
+                 "Fix sphgran/contact: use one of them");
+    // an integrator of other particles is not refused
+    Lammps lammps;
+    lammps.cmds(
+        with(one_disk(), {"create_atoms 1 single 0.008 0 0", "set atom 62 mol 2 mass 5.348e-3",
+                          "group disk molecule 1", "group other molecule 2",
+                          "fix int disk sphgran/integrate", "fix other other nve"}));
+    EXPECT_NO_THROW(lammps.cmd("run 0"));
 }
 
 TEST(BadInput, ParticlesWithoutADisk)

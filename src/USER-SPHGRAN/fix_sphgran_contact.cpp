@@ -27,6 +27,7 @@
 #include "group.h"
 #include "math_const.h"
 #include "memory.h"
+#include "modify.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
@@ -231,6 +232,10 @@ void FixSPHGranContact::init()
     error->all(FLERR,
                "Fix sphgran/contact requires pair_style sphgran/elastic: it takes the "
                "colour function, densities and sound speeds from it");
+  if (modify->get_fix_by_style("^sphgran/contact$").size() > 1)
+    error->all(FLERR,
+               "Fix sphgran/contact: use one of them: each applies the whole contact law "
+               "between every pair of disks, so two would double every contact force");
   if (model->law != ContactModel::OUTLINE) pair->request_colour();
   kernels = pair->kernel_table();
   kernel_row = atom->ntypes + 1;

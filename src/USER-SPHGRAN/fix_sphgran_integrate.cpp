@@ -112,6 +112,19 @@ void FixSPHGranIntegrate::init()
     error->all(FLERR,
                "Fix sphgran/integrate: use one of them; its group moves and every "
                "particle's density, stress and energy evolve");
+  // another integrator on the same particles would move them twice a step
+  for (const Fix *other : modify->get_fix_list()) {
+    if (other == this || !other->time_integrate) continue;
+    bigint local_shared = 0, shared = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & other->groupbit)) local_shared++;
+    MPI_Allreduce(&local_shared, &shared, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (shared > 0)
+      error->all(FLERR,
+                 "Fix sphgran/integrate: fix {} ({}) also moves {} of its particles, which would "
+                 "move twice a step; unfix it, or give the two fixes groups that do not overlap",
+                 other->id, other->style, shared);
+  }
   reset_dt();
 
   // a run that does not continue a last step: the force evaluation of the
