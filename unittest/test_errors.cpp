@@ -141,26 +141,22 @@ TEST(BadInput, ParticlesWithoutADisk)
 // law's rim detection with it
 TEST(BadInput, MassesMadeForAnotherDensity)
 {
-    auto scene = one_disk();
-    scene.push_back("fix int all sphgran/integrate");
-    scene[8] += " rho0 7850"; // pair_coeff
-    expect_error(scene, "run 0",
+    auto steel = with(one_disk(), {"fix int all sphgran/integrate"});
+    steel[8] += " rho0 7850"; // pair_coeff
+    expect_error(steel, "run 0",
                  "particles of type 1 have volumes m / rho0 = 1.5.* dp\\^2, outside 0.8-1.25 "
                  "dp\\^2 .*tools/make_disk.py --rho0 7850");
-    auto light = one_disk();
-    light.push_back("fix int all sphgran/integrate");
-    light.push_back("set type 1 mass 1e-3");
-    expect_error(light, "run 0", "volumes m / rho0 = 0.19.* dp\\^2");
+    expect_error(with(one_disk(), {"fix int all sphgran/integrate", "set type 1 mass 1e-3"}),
+                 "run 0", "volumes m / rho0 = 0.19.* dp\\^2");
 }
 
 // a disk with no rim particle has no outline, and other disks would pass
 // through it unopposed
 TEST(BadInput, OutlineLawWithoutARim)
 {
-    auto scene = one_disk();
-    scene.push_back("fix int all sphgran/integrate");
-    scene.push_back("fix c all sphgran/contact normal outline threshold 0.2");
-    expect_error(scene, "run 0",
+    expect_error(with(one_disk(), {"fix int all sphgran/integrate",
+                                   "fix c all sphgran/contact normal outline threshold 0.2"}),
+                 "run 0",
                  "normal outline found 1 disks without rim particles \\(colour below threshold "
                  "0.2\\)");
 }
