@@ -148,6 +148,14 @@ TEST(BadInput, MassesMadeForAnotherDensity)
                  "dp\\^2 .*tools/make_disk.py --rho0 7850");
     expect_error(with(one_disk(), {"fix int all sphgran/integrate", "set type 1 mass 1e-3"}),
                  "run 0", "volumes m / rho0 = 0.19.* dp\\^2");
+    // the 37-particle template with the 61-particle disk's dp: (4.5 / 3.5)^2 1.04 dp^2
+    auto coarse =
+        with(disk_scene(61, "", 0.01), {"fix int all sphgran/integrate",
+                                        "create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1"});
+    coarse[6] = "molecule disk " + source_dir() + "/examples/disks/disk37.mol";
+    expect_error(coarse, "run 0",
+                 "volumes m / rho0 = 1.72.* dp\\^2.*or for another spacing than dp .*give "
+                 "pair_coeff the template's dp");
 }
 
 // a disk with no rim particle has no outline, and other disks would pass

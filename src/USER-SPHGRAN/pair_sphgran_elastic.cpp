@@ -712,8 +712,9 @@ void PairSPHGranElastic::set_reference_density()
    a particle's volume m / rho0 is its share of its disk's area, about dp^2
    (0.87 dp^2 on a hexagonal lattice, 1.01-1.05 dp^2 on the rings of
    tools/make_disk.py); masses made for another density (a lead template
-   with a steel rho0) make every colour, volume and packing fraction wrong
-   by their ratio, and the boundary detection fails
+   with a steel rho0), or a dp that is not the template's, make every
+   colour, volume and packing fraction wrong by their ratio, and the
+   boundary detection fails
 ------------------------------------------------------------------------- */
 
 void PairSPHGranElastic::check_reference_volumes()
@@ -747,11 +748,12 @@ void PairSPHGranElastic::check_reference_volumes()
   if (ratio < LOWEST || ratio > HIGHEST)
     error->all(FLERR,
                "Pair style sphgran/elastic: particles of type {} have volumes m / rho0 = {:.4g} "
-               "dp^2, outside {}-{} dp^2 (a disk's particles share its area): their masses were "
-               "made for another density than this type's rho0 {:.6g}; make the molecule "
-               "template with tools/make_disk.py --rho0 {:.6g}, or set the masses with 'set "
-               "type {} mass'",
-               type, ratio, LOWEST, HIGHEST, materials[type].rho0, materials[type].rho0, type);
+               "dp^2, outside {}-{} dp^2 (a disk's particles share its area): the molecule "
+               "template was made for another density than rho0 {:.6g} or for another spacing "
+               "than dp {:.6g}; make it with tools/make_disk.py --rho0 {:.6g}, set the masses "
+               "('set type {} mass'), or give pair_coeff the template's dp",
+               type, ratio, LOWEST, HIGHEST, materials[type].rho0, particle_spacing(type),
+               materials[type].rho0, type);
 }
 
 /* ---------------------------------------------------------------------- */
