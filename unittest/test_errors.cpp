@@ -77,6 +77,8 @@ TEST(BadInput, PairCoeff)
     expect_error(setup, "pair_coeff 1 1", "Incorrect args for pair coefficients");
     expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3", "h and particle spacing dp");
     expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp", "key dp has no value");
+    expect_error(setup, "pair_coeff 1 1 " + lead + " h 5e-4 dp 6e-4",
+                 "h 0.0005 is below dp 0.0006: .* use h >= dp");
     expect_error(setup, "pair_coeff 1 1 " + lead + " h 1e-3 dp 6e-4 colour 3",
                  "Unknown pair_coeff sphgran/elastic key colour");
     expect_error(setup, "pair_coeff 1 1 /no/such/lead.sphgran h 1e-3 dp 6e-4", "[Cc]annot open");

@@ -486,6 +486,14 @@ void PairSPHGranElastic::parse_coeff_values(int narg, int iarg, char **arg, Mate
     error->all(FLERR,
                "Pair_coeff sphgran/elastic: smoothing length h and particle spacing dp "
                "must be given and > 0 (the paper uses h = 1.5 dp)");
+  // below dp a particle's own kernel value outweighs its neighbours': no
+  // colour tells the rim from the inside, and the gradients see one ring
+  if (h < dp)
+    error->all(FLERR,
+               "Pair_coeff sphgran/elastic: h {} is below dp {}: the kernel (support 2h) must "
+               "reach well past each particle's neighbours at dp; use h >= dp (the paper uses "
+               "h = 1.5 dp)",
+               h, dp);
   if (material.rho0 <= 0.0 || material.c0 <= 0.0 || material.G < 0.0 || material.E <= 0.0 ||
       material.Gamma < 0.0 || material.S < 1.0)
     error->all(FLERR,
