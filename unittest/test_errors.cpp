@@ -160,6 +160,16 @@ TEST(BadInput, MassesMadeForAnotherDensity)
                  "pair_coeff the template's dp");
 }
 
+// two disks given one molecule ID would never touch each other
+TEST(BadInput, TwoDisksOfOneMolecule)
+{
+    for (const std::string law : {"colour", "outline"})
+        expect_error(with(one_disk(), {"create_atoms 0 single 0.007 0 0 mol disk 2 rotate 0 0 0 1",
+                                       "set mol 2 mol 1", "fix int all sphgran/integrate",
+                                       "fix c all sphgran/contact normal " + law}),
+                     "run 0", "molecule 1 is not one compact disk: a particle lies 1.[0-9]+ times");
+}
+
 // a disk with no rim particle has no outline, and other disks would pass
 // through it unopposed
 TEST(BadInput, OutlineLawWithoutARim)

@@ -290,8 +290,56 @@ void FixSPHGranContact::init_list(int /*id*/, NeighList *ptr)
 
 void FixSPHGranContact::setup(int vflag)
 {
+  check_compact_disks();
   detect_now = 1;
   post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   each molecule must be one disk: its particles within its area's radius
+   sqrt(sum V / pi) plus half its mean spacing of its centre (a ring disk's
+   rim particles are half a spacing inside it). Two disks given one
+   molecule ID (create_atoms with one ID, or set mol) would not touch each
+   other under any law.
+------------------------------------------------------------------------- */
+
+void FixSPHGranContact::check_compact_disks()
+{
+  tagint local_max = 0, ndisks = 0;
+  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
+  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  // per disk: the sums of x, y, volume, spacing and the particle count
+  std::vector<double> local(5 * (ndisks + 1), 0.0), sums(5 * (ndisks + 1));
+  std::vector<double> unwrapped(3 * atom->nlocal);
+  for (int i = 0; i < atom->nlocal; i++) {
+    domain->unmap(atom->x[i], atom->image[i], &unwrapped[3 * i]);
+    double *disk = &local[5 * atom->molecule[i]];
+    disk[0] += unwrapped[3 * i];
+    disk[1] += unwrapped[3 * i + 1];
+    disk[2] += pair->volume(i);
+    disk[3] += pair->particle_spacing(atom->type[i]);
+    disk[4] += 1.0;
+  }
+  MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+  // the farthest particle of each disk over the radius it may reach
+  std::vector<double> local_reach(ndisks + 1, 0.0), reach(ndisks + 1);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double *disk = &sums[5 * atom->molecule[i]];
+    const double dx = unwrapped[3 * i] - disk[0] / disk[4],
+                 dy = unwrapped[3 * i + 1] - disk[1] / disk[4];
+    const double allowed = std::sqrt(disk[2] / MY_PI) + 0.5 * disk[3] / disk[4];
+    double &farthest = local_reach[atom->molecule[i]];
+    farthest = std::max(farthest, std::sqrt(dx * dx + dy * dy) / allowed);
+  }
+  MPI_Allreduce(local_reach.data(), reach.data(), (int) reach.size(), MPI_DOUBLE, MPI_MAX, world);
+  for (tagint d = 1; d <= ndisks; d++)
+    if (reach[d] > 1.0)
+      error->all(FLERR,
+                 "Fix sphgran/contact: molecule {} is not one compact disk: a particle lies {:.3g} "
+                 "times its area's radius plus half a spacing from its centre; give each disk "
+                 "its own molecule ID (create_atoms ... mol, one call per disk, or set mol) and "
+                 "consistent image flags",
+                 d, reach[d]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -160,6 +160,7 @@ class FixSPHGranContact : public Fix {
   void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
   void detect_rim();
   bigint disks_without_rim();
+  void check_compact_disks();
   void build_rim_segments();
   void rim_point_forces(double &ncontacts, double &couple, double &deepest);
   template <bool RECORD> void rim_point_pass(double &ncontacts, double &couple, double &deepest);
