@@ -1,6 +1,11 @@
 // Bad input gets a LAMMPS ERROR that says what is wrong and how to fix it.
 #include "sphgran_test.h"
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
 using namespace sphgran_test;
 
 namespace {
@@ -353,4 +358,110 @@ TEST(BadInput, ContactWallAndCyclic)
     expect_error({"units si", "dimension 2", "boundary p p p", "atom_style sphgran",
                   "region box block -0.01 0.01 -0.01 0.01 -1e-3 1e-3", "create_box 1 box"},
                  "compute o all sphgran/psi6 c", "does not take periodic images");
+}
+
+namespace {
+
+// the deck with every style of the package, its ${top} and ${work} filled in
+std::vector<std::string> all_styles_deck()
+{
+    std::ifstream file(source_dir() + "/unittest/decks/in.all-styles");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(file, line);) {
+        for (const auto &[name, value] :
+             {std::pair<std::string, std::string>{"${top}", source_dir()},
+              {"${work}", std::filesystem::temp_directory_path().string()}})
+            for (size_t at; (at = line.find(name)) != std::string::npos;)
+                line.replace(at, name.size(), value);
+        lines.push_back(line);
+    }
+    return lines;
+}
+
+// a line with a word of junk appended, with junk and a number, cut after its
+// style name, and with each argument dropped in turn and replaced in turn (a
+// number by -1, 0, abc, 1e300, nan and inf; a word by xyz)
+std::vector<std::string> mutations(const std::string &line)
+{
+    std::istringstream stream(line);
+    std::vector<std::string> words{std::istream_iterator<std::string>(stream), {}};
+    const size_t first = words[0] == "pair_style" ? 2 : words[0] == "pair_coeff" ? 3 : 4;
+    auto joined        = [](const std::vector<std::string> &w) {
+        std::string text;
+        for (const auto &word : w)
+            text += (text.empty() ? "" : " ") + word;
+        return text;
+    };
+    std::vector<std::string> out = {joined(words) + " junk", joined(words) + " junk 1",
+                                    joined({words.begin(), words.begin() + first})};
+    const std::regex number("^[-+0-9.eE]+$");
+    for (size_t k = first; k < words.size(); k++) {
+        auto dropped = words;
+        dropped.erase(dropped.begin() + k);
+        out.push_back(joined(dropped));
+        const bool numeric = std::regex_match(words[k], number) || words[k].rfind("$(", 0) == 0 ||
+                             words[k].rfind("v_", 0) == 0;
+        const std::vector<std::string> replacements =
+            numeric ? std::vector<std::string>{"-1", "0", "abc", "1e300", "nan", "inf"}
+                    : std::vector<std::string>{"xyz"};
+        for (const auto &replacement : replacements) {
+            if (replacement == words[k]) continue;
+            auto replaced = words;
+            replaced[k]   = replacement;
+            out.push_back(joined(replaced));
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+// Every argument of every style, dropped or wrong: each variant of the deck
+// stops with a LAMMPS ERROR or runs to its end with finite positions and
+// thermo values, never a crash (which would end this test), a hang (the
+// ctest timeout) or a NaN
+TEST(BadInput, EveryArgumentDroppedOrWrong)
+{
+    const auto deck = all_styles_deck();
+    int variants    = 0;
+    std::vector<std::string> ran;
+    for (size_t i = 0; i < deck.size(); i++) {
+        const std::string &line = deck[i];
+        const bool style_line   = std::regex_search(line, std::regex("^(pair_style|pair_coeff|fix|"
+                                                                       "compute)\\s")) &&
+                                line.find("sphgran") != std::string::npos;
+        if (!style_line) continue;
+        for (const auto &variant : mutations(line)) {
+            variants++;
+            auto scene = deck;
+            scene[i]   = variant;
+            Lammps lammps;
+            try {
+                lammps.cmds(scene);
+            } catch (LAMMPS_NS::LAMMPSException &) {
+                continue;
+            }
+            ran.push_back(variant);
+            for (const auto field : {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY})
+                for (const double value : lammps.gather(field))
+                    ASSERT_TRUE(std::isfinite(value)) << "non-finite state after: " << variant;
+            for (const char *thermo :
+                 {"c_phi[1]", "c_z[2]", "c_p[4]", "c_order[1]", "f_contact[1]"})
+                EXPECT_TRUE(std::isfinite(lammps.equal(thermo)))
+                    << thermo << " not finite after: " << variant;
+        }
+    }
+    // the variants that run are legitimate: the defaults, a zero hold, wall
+    // motions that the run does not reach the end of
+    const std::vector<std::string> legitimate = {
+        "pair_style sphgran/elastic",
+        "fix int all sphgran/integrate",
+        "fix contact all sphgran/contact",
+        "fix cyc all sphgran/cyclic amplitude 1e300 speed 1.0 hold 1e-4 cycles 1",
+        "fix cyc all sphgran/cyclic amplitude 0.002 speed 1e300 hold 1e-4 cycles 1",
+        "fix cyc all sphgran/cyclic amplitude 0.002 speed 1.0 hold 0 cycles 1",
+        "fix cyc all sphgran/cyclic amplitude 0.002 speed 1.0 hold 1e300 cycles 1",
+        "compute stress all sphgran/stress/atom"};
+    EXPECT_EQ(ran, legitimate);
+    EXPECT_EQ(variants, 145);
 }
