@@ -800,19 +800,23 @@ TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
 TEST(Contact, OverlappingDisksAreWarnedAbout)
 {
     const double dp = ring_spacing(61, RADIUS);
-    for (double overlap : {0.15, 1.5}) {
-        Lammps lmp;
-        lmp.cmds(disk_scene(61, ""));
-        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-                  "create_atoms 0 single " + std::to_string(2.0 * RADIUS - overlap * dp) +
-                      " 0 0 mol disk 2 rotate 0 0 0 1",
-                  "fix int all sphgran/integrate", "fix contact all sphgran/contact"});
-        const int before = lmp.lmp->error->get_numwarn();
-        lmp.cmd("run 0");
-        EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
-        lmp.cmd("run 0"); // once: not again at the next run
-        EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0) << overlap;
-    }
+    for (const std::string law : {"colour", "outline curve bspline"})
+        for (double overlap : {0.15, 1.5}) {
+            Lammps lmp;
+            lmp.cmds(disk_scene(61, ""));
+            lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                      "create_atoms 0 single " + std::to_string(2.0 * RADIUS - overlap * dp) +
+                          " 0 0 mol disk 2 rotate 0 0 0 1",
+                      "fix int all sphgran/integrate",
+                      "fix contact all sphgran/contact normal " + law});
+            const int before = lmp.lmp->error->get_numwarn();
+            lmp.cmd("run 0");
+            EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0)
+                << law << overlap;
+            lmp.cmd("run 0"); // once: not again at the next run
+            EXPECT_EQ(lmp.lmp->error->get_numwarn() - before, overlap > 1.0 ? 1 : 0)
+                << law << overlap;
+        }
 }
 
 // Two disks in contact continue across a restart file written during the

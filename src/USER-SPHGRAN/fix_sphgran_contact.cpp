@@ -1103,8 +1103,13 @@ void FixSPHGranContact::post_force_outline()
   foreign_pairs_stale = 0;
   double nboundary = 0.0;
   for (int i = 0; i < atom->nlocal; i++) nboundary += boundary[i][FLAG];
+  // disks created inside each other are worth a warning at their first run
+  // (the reference colours mark it, as for the colour law)
+  const bool first_run = update->setupflag && reference_colours();
   double ncontacts = 0.0, couple = 0.0, deepest = 0.0;
-  outline_forces(ncontacts, couple, deepest);
+  tagint deepest_pair[2] = {0, 0};
+  outline_forces(ncontacts, couple, deepest, first_run ? deepest_pair : nullptr);
+  if (first_run) warn_overlapping_disks(deepest, deepest_pair);
   stats[0] = ncontacts;
   stats[1] = nboundary;
   stats[2] = deepest;
@@ -1124,7 +1129,8 @@ void FixSPHGranContact::post_force_outline()
    nodes' midpoints).
 ------------------------------------------------------------------------- */
 
-void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double &deepest)
+void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double &deepest,
+                                       tagint *deepest_pair)
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) rim_force[i][0] = rim_force[i][1] = 0.0;
@@ -1225,7 +1231,13 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         const auto material = pair->surface_material(a, parents[2], t[n]);
         const double traction = ContactModel::traction(
             material, pair->surface_material(other[1], other[2], node.near.u), overlap, rate);
-        deepest = std::max(deepest, overlap / d_a);
+        if (overlap / d_a > deepest) {
+          deepest = overlap / d_a;
+          if (deepest_pair) {
+            deepest_pair[0] = pa.molecule;
+            deepest_pair[1] = disk;
+          }
+        }
         if (traction <= 0.0) continue;
         const double push = model->outline_node_push(
             traction, material, segment_a.line_weight(w[n], node.a.tangent), touching_kernel,

@@ -177,7 +177,8 @@ class FixSPHGranContact : public Fix {
   };
   std::vector<ChainCandidate> near_rim, chain_rim;    // outline_chains' scratch, kept between calls
   void post_force_outline();
-  void outline_forces(double &ncontacts, double &couple, double &deepest);
+  // deepest_pair (when not null): the two disks of the deepest overlap
+  void outline_forces(double &ncontacts, double &couple, double &deepest, tagint *deepest_pair);
 
   void detect_boundary();
   void update_normals();
