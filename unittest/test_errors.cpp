@@ -155,7 +155,7 @@ TEST(BadInput, MassesMadeForAnotherDensity)
                  "dp\\^2 .*tools/make_disk.py --rho0 7850");
     expect_error(with(one_disk(), {"fix int all sphgran/integrate", "set type 1 mass 1e-3"}),
                  "run 0", "volumes m / rho0 = 0.19.* dp\\^2");
-    // the 37-particle template with the 61-particle disk's dp: (4.5 / 3.5)^2 1.04 dp^2
+    // the 37-particle template with the 61-particle disk's dp: (4.5 / 3.5)^2 x 1.04 = 1.72 dp^2
     auto coarse =
         with(disk_scene(61, "", 0.01), {"fix int all sphgran/integrate",
                                         "create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1"});
@@ -451,8 +451,10 @@ TEST(BadInput, EveryArgumentDroppedOrWrong)
                     << thermo << " not finite after: " << variant;
         }
     }
-    // the variants that run are legitimate: the defaults, a zero hold, wall
-    // motions that the run does not reach the end of
+    // the variants that run are legitimate: the defaults, a zero hold, an
+    // amplitude or hold the 20 steps do not reach the end of, and a wall that
+    // jumps its whole amplitude in one step (speed 1e300) without reaching a
+    // disk (one that would cross a disk stops with fix sphgran/wall's ERROR)
     const std::vector<std::string> legitimate = {
         "pair_style sphgran/elastic",
         "fix int all sphgran/integrate",

@@ -305,31 +305,26 @@ void FixSPHGranContact::setup(int vflag)
 
 void FixSPHGranContact::check_compact_disks()
 {
-  tagint local_max = 0, ndisks = 0;
-  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
-  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  // per disk: the sums of x, y, volume, spacing and the particle count
-  std::vector<double> local(5 * (ndisks + 1), 0.0), sums(5 * (ndisks + 1));
-  std::vector<double> unwrapped(3 * atom->nlocal);
+  evaluation++;    // atoms may have moved since the last run's gathers
+  const std::vector<double> &centres = disk_centres();
+  const tagint ndisks = (tagint) centres.size() / 3 - 1;
+  // per disk: the sums of volume and spacing (its count is in centres)
+  std::vector<double> local(2 * (ndisks + 1), 0.0), sums(2 * (ndisks + 1));
   for (int i = 0; i < atom->nlocal; i++) {
-    domain->unmap(atom->x[i], atom->image[i], &unwrapped[3 * i]);
-    double *disk = &local[5 * atom->molecule[i]];
-    disk[0] += unwrapped[3 * i];
-    disk[1] += unwrapped[3 * i + 1];
-    disk[2] += pair->volume(i);
-    disk[3] += pair->particle_spacing(atom->type[i]);
-    disk[4] += 1.0;
+    local[2 * atom->molecule[i]] += pair->volume(i);
+    local[2 * atom->molecule[i] + 1] += pair->particle_spacing(atom->type[i]);
   }
   MPI_Allreduce(local.data(), sums.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
   // the farthest particle of each disk over the radius it may reach
   std::vector<double> local_reach(ndisks + 1, 0.0), reach(ndisks + 1);
   for (int i = 0; i < atom->nlocal; i++) {
-    const double *disk = &sums[5 * atom->molecule[i]];
-    const double dx = unwrapped[3 * i] - disk[0] / disk[4],
-                 dy = unwrapped[3 * i + 1] - disk[1] / disk[4];
-    const double allowed = std::sqrt(disk[2] / MY_PI) + 0.5 * disk[3] / disk[4];
-    double &farthest = local_reach[atom->molecule[i]];
-    farthest = std::max(farthest, std::sqrt(dx * dx + dy * dy) / allowed);
+    const tagint disk = atom->molecule[i];
+    double unwrapped[3];
+    domain->unmap(atom->x[i], atom->image[i], unwrapped);
+    const double dx = unwrapped[0] - centres[3 * disk], dy = unwrapped[1] - centres[3 * disk + 1];
+    const double allowed =
+        std::sqrt(sums[2 * disk] / MY_PI) + 0.5 * sums[2 * disk + 1] / centres[3 * disk + 2];
+    local_reach[disk] = std::max(local_reach[disk], std::sqrt(dx * dx + dy * dy) / allowed);
   }
   MPI_Allreduce(local_reach.data(), reach.data(), (int) reach.size(), MPI_DOUBLE, MPI_MAX, world);
   for (tagint d = 1; d <= ndisks; d++)
@@ -608,14 +603,24 @@ void FixSPHGranContact::detect_rim()
 }
 
 /* ----------------------------------------------------------------------
+   the largest molecule ID over all ranks: per-disk arrays run 0..it
+------------------------------------------------------------------------- */
+
+tagint FixSPHGranContact::largest_disk_id()
+{
+  tagint local_max = 0, largest = 0;
+  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
+  MPI_Allreduce(&local_max, &largest, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  return largest;
+}
+
+/* ----------------------------------------------------------------------
    the number of disks none of whose particles detect_rim() put on the rim
 ------------------------------------------------------------------------- */
 
 bigint FixSPHGranContact::disks_without_rim()
 {
-  tagint local_max = 0, ndisks = 0;
-  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
-  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  const tagint ndisks = largest_disk_id();
   // per disk: its particles here, and its rim particles here
   rim_census.assign(2 * (ndisks + 1), 0);
   for (int i = 0; i < atom->nlocal; i++) {
@@ -718,9 +723,7 @@ void FixSPHGranContact::build_rim_segments()
 bool FixSPHGranContact::reference_colours()
 {
   constexpr int NSAMPLE = 180;
-  tagint local_max = 0, ndisks = 0;
-  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
-  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  const tagint ndisks = largest_disk_id();
   if ((tagint) reference_colour.size() < ndisks + 1) {
     reference_colour.resize(ndisks + 1, 0.0);
     reference_slope.resize(ndisks + 1, 0.0);
@@ -1558,9 +1561,7 @@ const std::vector<double> &FixSPHGranContact::disk_centres()
 {
   if (gathered_centres == evaluation) return disk_centre_cache;
   gathered_centres = evaluation;
-  tagint local_max = 0, ndisks = 0;
-  for (int i = 0; i < atom->nlocal; i++) local_max = std::max(local_max, atom->molecule[i]);
-  MPI_Allreduce(&local_max, &ndisks, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  const tagint ndisks = largest_disk_id();
   std::vector<double> local(3 * (ndisks + 1), 0.0);
   std::vector<double> &centres = disk_centre_cache;
   centres.assign(3 * (ndisks + 1), 0.0);

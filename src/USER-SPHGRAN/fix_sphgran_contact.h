@@ -159,6 +159,7 @@ class FixSPHGranContact : public Fix {
   template <class Visit>
   void foreign_colours(const Point &point, const int *carriers, int count, Visit &&visit);
   void detect_rim();
+  tagint largest_disk_id();
   bigint disks_without_rim();
   void check_compact_disks();
   void build_rim_segments();

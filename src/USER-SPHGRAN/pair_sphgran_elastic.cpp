@@ -728,31 +728,27 @@ void PairSPHGranElastic::set_reference_density()
 void PairSPHGranElastic::check_reference_volumes()
 {
   constexpr double LOWEST = 0.8, HIGHEST = 1.25;
+  // this rank's particle farthest from 1 dp^2 (on a log scale), its ratio and type
   struct {
     double deviation;
-    int index;
-  } worst = {0.0, -1}, all_worst;
+    int rank;
+  } worst = {0.0, comm->me}, all_worst;
+  double message[2] = {1.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     const int type = atom->type[i];
     const double ratio =
         atom->rmass[i] / (materials[type].rho0 * particle_spacing(type) * particle_spacing(type));
-    const double deviation = std::fabs(std::log(ratio));
-    if (deviation > worst.deviation) worst = {deviation, i};
+    if (std::fabs(std::log(ratio)) > worst.deviation) {
+      worst.deviation = std::fabs(std::log(ratio));
+      message[0] = ratio;
+      message[1] = type;
+    }
   }
-  double ratio = 1.0;
-  int type = 0;
-  if (worst.index >= 0) {
-    type = atom->type[worst.index];
-    ratio = atom->rmass[worst.index] /
-        (materials[type].rho0 * particle_spacing(type) * particle_spacing(type));
-  }
-  // the rank with the worst particle tells the others its type and ratio
-  worst.index = comm->me;
+  // the rank with the worst particle tells the others its ratio and type
   MPI_Allreduce(&worst, &all_worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  double message[2] = {ratio, (double) type};
-  MPI_Bcast(message, 2, MPI_DOUBLE, all_worst.index, world);
-  ratio = message[0];
-  type = (int) message[1];
+  MPI_Bcast(message, 2, MPI_DOUBLE, all_worst.rank, world);
+  const double ratio = message[0];
+  const int type = (int) message[1];
   if (ratio < LOWEST || ratio > HIGHEST)
     error->all(FLERR,
                "Pair style sphgran/elastic: particles of type {} have volumes m / rho0 = {:.4g} "
