@@ -4,7 +4,7 @@ SPH disks (bench/stability/in.impact), and where DEM fails: the packing
 fraction at which the DEM twin's overlaps pass 10% of the radius.
 
 Usage: bench/stability.py LMP OUT_DIR [--particles 19] [--jobs 2] [--dem DEM_RUN_DIR]
-                          [--contact "normal outline"]
+                          [--contact "normal outline curve bspline"]
 
 For each cell (time step as a fraction of the stable step, impact speed,
 artificial viscosity on/off, artificial stress on/off, boundary threshold)
@@ -15,7 +15,9 @@ the run is classified by measured criteria, in this order:
   interpenetrated  the largest contact penetration passes 0.5 d0, or the disks
                    end less than one radius apart (they passed into each other)
   stable           none of these
-Writes stability.csv, stability.png and stability.md into OUT_DIR.
+Writes stability.csv, stability.png and stability.md into OUT_DIR. The contact
+law is the colour law unless --contact names another (the committed
+stability.csv; fix sphgran/contact's own default is the outline law).
 """
 import argparse
 import concurrent.futures
@@ -77,7 +79,7 @@ def classify(log_text):
     return "stable", penetration
 
 
-def run_cell(lmp, particles, fraction, speed, options, threshold, contact=""):
+def run_cell(lmp, particles, fraction, speed, options, threshold, contact="normal colour"):
     with tempfile.TemporaryDirectory() as tmp:
         log = os.path.join(tmp, "log")
         subprocess.run([lmp, "-in", "in.impact", "-var", "P", str(particles), "-var", "speed", str(speed),
@@ -107,7 +109,8 @@ def main(argv=None):
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--dem", help="run directory of examples/jamming-dem (its jamming-dem.dat)")
     parser.add_argument("--quick", action="store_true", help="four cells of the first panel (the ctest smoke run)")
-    parser.add_argument("--contact", default="", help="more fix sphgran/contact keywords, e.g. 'normal outline'")
+    parser.add_argument("--contact", default="normal colour",
+                        help="fix sphgran/contact keywords, e.g. 'normal outline curve bspline'")
     args = parser.parse_args(argv)
     global FRACTIONS, SPEEDS, PANELS
     if args.quick:
@@ -148,7 +151,7 @@ def main(argv=None):
         ax.set_ylabel("dt / stable dt")
     handles = [plt.Rectangle((0, 0), 1, 1, color=colours(k)) for k in range(len(OUTCOMES))]
     fig.legend(handles, OUTCOMES, loc="lower center", ncol=len(OUTCOMES))
-    law = f", contact {args.contact}" if args.contact else ""
+    law = f", contact {args.contact}" if args.contact != "normal colour" else ""
     fig.suptitle(f"head-on collision of two {args.particles}-particle SPH disks{law}")
     fig.tight_layout(rect=(0, 0.05, 1, 0.97))
     fig.savefig(os.path.join(args.out_dir, "stability.png"), dpi=100)

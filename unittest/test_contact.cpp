@@ -246,7 +246,7 @@ TEST(Collision, CentralNormalExertsNoCoupleAndDissipates)
     oblique_collision(127, "central", 0.4, "momentum corrected");
 }
 
-// Oblique, the colour law (the default): the pair forces are central (no
+// Oblique, the colour law (normal colour): the pair forces are central (no
 // couple: the contact's angular impulse is zero to round-off) and
 // conservative in their elastic part (no energy gain), and the other disk's
 // colour field is smooth along its outline, so the rims do not gear: the
@@ -384,10 +384,10 @@ RestingPair resting_pair(int particles, double distance, double turn,
 TEST(Contact, ColourLawRegistrationScan)
 {
     for (const std::string options :
-         {"", "rim_points 2", "normal outline", "normal outline curve bspline",
-          "normal outline curve bspline sides one"})
+         {"normal colour", "normal colour rim_points 2", "normal outline curve circles",
+          "normal outline curve bspline", "normal outline curve bspline sides one"})
         for (int particles : {19, 37, 61, 127}) {
-            const bool outline = options == "normal outline";
+            const bool outline = options == "normal outline curve circles";
             if (particles < 61 && options.find("normal outline") == std::string::npos) continue;
             const double dp          = ring_spacing(particles, RADIUS);
             const double rim_spacing = 60.0 / outer_ring(particles);
@@ -413,7 +413,7 @@ TEST(Contact, ColourLawRegistrationScan)
                     std::to_string(particles) + " " + std::to_string(overlap) + " " + options;
                 EXPECT_LE(worst_ratio, 0.02) << where;
                 EXPECT_LT(worst_couple, 1e-12) << where;
-                const bool rim_points = !options.empty();
+                const bool rim_points = options != "normal colour";
                 if (rim_points) EXPECT_LE(worst_torque, 0.01) << where;
                 if (outline) {
                     // the outline is the rim's circle itself: what remains is the
@@ -452,7 +452,8 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
         const double dp          = ring_spacing(particles, RADIUS);
         const double rim_spacing = 60.0 / outer_ring(particles);
         for (const std::string options :
-             {"", "rim_points 2", "normal outline", "normal outline curve bspline"})
+             {"normal colour", "normal colour rim_points 2", "normal outline curve circles",
+              "normal outline curve bspline"})
             for (double turn : {0.0, 0.5 * rim_spacing}) {
                 EXPECT_EQ(resting_pair(particles, 2.0 * RADIUS + 0.05 * dp, turn, options).fx, 0.0)
                     << particles << " turn " << turn << " " << options;
@@ -468,7 +469,8 @@ TEST(Contact, ColourLawTouchesAtTheOutline)
 TEST(Wall, NormalImpactBalancesTheWallImpulse)
 {
     for (const std::string options :
-         {"", "rim_points 2", "normal outline", "normal outline curve bspline"}) {
+         {"normal colour", "normal colour rim_points 2", "normal outline curve circles",
+          "normal outline curve bspline"}) {
         Lammps lmp;
         lmp.cmds(disk_scene(61, ""));
         const double wall = RADIUS + 0.1e-3;
@@ -489,9 +491,9 @@ TEST(Wall, NormalImpactBalancesTheWallImpulse)
         EXPECT_LT(p1, 0.0) << options;
         EXPECT_NEAR(p1 - p0, -impulse, 1e-9 * std::fabs(p0)) << options;
         EXPECT_LT(rightmost, wall) << options;
-        ::testing::Test::RecordProperty("wall_restitution" +
-                                            std::string(options.empty() ? "" : "_" + options),
-                                        as_text(-p1 / p0));
+        ::testing::Test::RecordProperty(
+            "wall_restitution" + std::string(options == "normal colour" ? "" : "_" + options),
+            as_text(-p1 / p0));
     }
 }
 
@@ -532,7 +534,8 @@ TEST(Wall, RimPointsCentreThePush)
     const int particles      = 61;
     const double rim_spacing = 60.0 / outer_ring(particles);
     for (const std::string face : {"xlo", "xhi", "ylo", "yhi"})
-        for (const std::string options : {"", "rim_points 2", "normal outline"})
+        for (const std::string options :
+             {"normal colour", "normal colour rim_points 2", "normal outline curve circles"})
             for (double overlap : {0.05, 0.15}) {
                 std::vector<double> push;
                 double worst_torque = 0.0;
@@ -547,13 +550,13 @@ TEST(Wall, RimPointsCentreThePush)
                 for (double f : push)
                     mean += f / push.size();
                 const auto range = std::minmax_element(push.begin(), push.end());
-                if (!options.empty()) {
+                if (options != "normal colour") {
                     EXPECT_LE(worst_torque, 0.01) << face << " " << overlap;
                     EXPECT_GT(*range.first / mean, 0.9) << face << " " << overlap;
                     EXPECT_LT(*range.second / mean, 1.1) << face << " " << overlap;
                 }
                 const std::string tag = face + "_" + std::to_string((int)(overlap * 100)) +
-                                        (options.empty() ? "" : "_" + options);
+                                        (options == "normal colour" ? "" : "_" + options);
                 ::testing::Test::RecordProperty("wall_torque_over_FnR_" + tag,
                                                 as_text(worst_torque));
                 ::testing::Test::RecordProperty("wall_Fn_min_over_mean_" + tag,
@@ -575,7 +578,8 @@ TEST(Wall, RimPointsCentreThePush)
 TEST(Wall, SqueezedColumnDoesNotSpin)
 {
     for (int particles : {37, 61})
-        for (const std::string options : {"rim_points 2", "normal outline"}) {
+        for (const std::string options :
+             {"normal colour rim_points 2", "normal outline curve circles"}) {
             Lammps lmp;
             lmp.cmds(disk_scene(particles, ""));
             const double dp = ring_spacing(particles, RADIUS), centre = RADIUS - 0.05 * dp;
@@ -610,7 +614,8 @@ TEST(Wall, SqueezedColumnDoesNotSpin)
 // the contact fix's stops with an error.
 TEST(Wall, TakesTheContactFixsModel)
 {
-    for (const std::string law : {"", "rim_points 2 ", "normal outline "}) {
+    for (const std::string law :
+         {"normal colour ", "normal colour rim_points 2 ", "normal outline curve circles "}) {
         const double whole = pressed_on_wall(61, "xhi", 0.15, 0.0, law).push;
         const double half  = pressed_on_wall(61, "xhi", 0.15, 0.0, law + "area 0.5").push;
         EXPECT_GT(whole, 0.0) << law;
@@ -629,7 +634,8 @@ TEST(Wall, TakesTheContactFixsModel)
     lmp.cmds(disk_scene(61, ""));
     const double position = RADIUS - 0.15 * ring_spacing(61, RADIUS);
     lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact area 0.5",
+              "fix int all sphgran/integrate",
+              "fix contact all sphgran/contact normal colour area 0.5",
               "fix wall all sphgran/wall xhi " + std::to_string(position), "run 0"});
     const double with_contact = -lmp.equal("fcm(all,x)");
     lmp.cmds({"unfix contact", "run 0"});
@@ -642,7 +648,7 @@ TEST(Wall, RimPointsNeedTheContactFixFirst)
     scene.insert(scene.end(),
                  {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
                   "fix int all sphgran/integrate", "fix wall all sphgran/wall ylo -0.0031",
-                  "fix contact all sphgran/contact rim_points 2"});
+                  "fix contact all sphgran/contact"});
     expect_error(scene, "run 0", "define the contact fix before the wall fix");
 }
 
@@ -656,7 +662,8 @@ TEST(Wall, RimPointsOnOneRankAndTwoRanksAgree)
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
     const double dp = ring_spacing(61, RADIUS);
-    for (const std::string options : {"rim_points 2", "normal outline"}) {
+    for (const std::string options :
+         {"normal colour rim_points 2", "normal outline curve circles"}) {
         auto scene = disk_scene(61, "");
         scene.insert(scene.end(),
                      {"create_atoms 0 single 0 0 0 mol disk 1 rotate 3 0 0 1",
@@ -739,10 +746,11 @@ TEST(Collision, OneRankAndTwoRanksAgree)
         one_rank_and_two_ranks_agree(
             two_disks(1.0, 0.3 * RADIUS, 61, std::string("normal ") + normal), normal);
     // the rim points' forces on ghosts return to their owners (reverse comm)
-    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "rim_points 2"),
+    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal colour rim_points 2"),
                                  "colour_rim_points");
     // the outline law's forces on ghosts too, and its chains across the ranks
-    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline"), "outline");
+    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve circles"),
+                                 "outline");
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline"),
                                  "outline_bspline");
     // sides one: every rank picks the same side (the disk of the lower ID)
@@ -760,9 +768,10 @@ TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
 {
     const double ratio = 1.4;
     for (const std::string options :
-         {"", "normal outline", "normal outline P61", "normal outline curve bspline"})
+         {"normal colour", "normal outline curve circles", "normal outline curve circles P61",
+          "normal outline curve bspline"})
         for (double turn : {0.0, 10.0}) {
-            const bool p61      = options == "normal outline P61";
+            const bool p61      = options == "normal outline curve circles P61";
             const int particles = p61 ? 61 : 37;
             const double dp     = ring_spacing(particles, RADIUS);
             const std::string disk =
@@ -784,7 +793,8 @@ TEST(Contact, ColourLawTouchesAtTheOutlineOfALargerDisk)
                          std::to_string(1.5 * ratio * dp) + " dp " + std::to_string(ratio * dp),
                      "neighbor " + std::to_string(0.3 * dp) + " bin",
                      "fix int all sphgran/integrate",
-                     "fix contact all sphgran/contact " + (p61 ? options.substr(0, 14) : options),
+                     "fix contact all sphgran/contact " +
+                         (p61 ? options.substr(0, options.size() - 4) : options),
                      "run 0"});
                 const double fx = lmp.equal("fcm(b,x)");
                 if (gap > 0.0)
@@ -827,13 +837,14 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
     int nprocs;
     MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
     for (const std::string options :
-         {"", "rim_points 2", "normal outline", "normal outline curve bspline"}) {
+         {"normal colour", "normal colour rim_points 2", "normal outline curve circles",
+          "normal outline curve bspline"}) {
         // written at step 2300 of the 2600 ('*' is the step)
         const std::string stem = "sphgran_contact_restart." + std::to_string(nprocs) +
-                                 (options.empty()               ? ""
-                                  : options == "rim_points 2"   ? ".rim"
-                                  : options == "normal outline" ? ".outline"
-                                                                : ".bspline");
+                                 (options == "normal colour"                  ? ""
+                                  : options == "normal colour rim_points 2"   ? ".rim"
+                                  : options == "normal outline curve circles" ? ".outline"
+                                                                              : ".bspline");
         const std::string root = stem + ".*.bin", file = stem + ".2300.bin";
         const std::vector<Lammps::Field> fields = {Lammps::X, Lammps::Y, Lammps::VX, Lammps::VY};
         State continued, restarted;
@@ -860,7 +871,8 @@ TEST(Contact, ColourLawContinuesAcrossRestart)
             restarted = state_of(lmp, fields);
         }
         EXPECT_GT(touching, 0.0) << options; // the comparison covers contact
-        expect_restart_continues(continued, restarted, file, options.empty() ? "" : "_" + options);
+        expect_restart_continues(continued, restarted, file,
+                                 options == "normal colour" ? "" : "_" + options);
     }
 }
 

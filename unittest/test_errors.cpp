@@ -263,23 +263,28 @@ TEST(BadInput, ContactWallAndCyclic)
     expect_error(scene, "fix c all sphgran/contact rim_points 2 normal outline",
                  "rim_points refines the colour law only");
     expect_error(scene, "fix c all sphgran/contact normal radial",
-                 "normal must be 'colour'.*'outline'.*'average' \\(Eq. 41\\) or 'central'");
-    expect_error(scene, "fix c all sphgran/contact curve bspline",
+                 "normal must be 'outline'.*'colour'.*'average' \\(Eq. 41\\) or 'central'");
+    expect_error(scene, "fix c all sphgran/contact normal colour curve bspline",
                  "curve bspline shapes the outline law's curve; use it with normal outline");
     expect_error(scene, "fix c all sphgran/contact normal outline curve spline",
-                 "curve must be 'circles'.*or 'bspline'");
-    expect_error(scene, "fix c all sphgran/contact sides one",
+                 "curve must be 'bspline'.*or 'circles'");
+    expect_error(scene, "fix c all sphgran/contact normal colour sides one",
                  "sides chooses which disks' segments carry the outline law; use it with normal "
                  "outline");
     expect_error(scene, "fix c all sphgran/contact normal outline sides two",
                  "sides must be 'both'.*or 'one'");
-    // 7-particle disks have no rim segments: the outline law would have gaps
+    // 7-particle disks have no rim segments: the outline law, the default,
+    // would have gaps; the message names the law that serves them
     auto hexagons = disk_scene(7, "");
-    hexagons.insert(hexagons.end(),
-                    {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
-                     "fix int all sphgran/integrate", "fix c all sphgran/contact normal outline"});
-    expect_error(hexagons, "run 0",
-                 "normal outline found 6 rim particles without two rim neighbours");
+    hexagons.insert(hexagons.end(), {"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                                     "fix int all sphgran/integrate"});
+    for (const std::string law : {"", " normal outline"})
+        expect_error(with(hexagons, {"fix c all sphgran/contact" + law}), "run 0",
+                     "normal outline found 6 rim particles without two rim neighbours.*fewer "
+                     "than 19 particles.*use normal colour");
+    Lammps colour;
+    colour.cmds(with(hexagons, {"fix c all sphgran/contact normal colour", "run 0"}));
+    EXPECT_EQ(colour.equal("f_c[2]"), 6.0); // its outer ring is the boundary
     expect_error(with(scene, {"group one id 1"}), "fix c one sphgran/contact", "use group all");
     expect_error(scene, "fix w all sphgran/wall", "needs at least one of xlo");
     expect_error(scene, "fix w all sphgran/wall xhi", "xhi needs a value");
@@ -294,7 +299,7 @@ TEST(BadInput, ContactWallAndCyclic)
                               "create_atoms 0 single -1e-5 0 0 mol disk 4 rotate 0 0 0 1",
                               "create_atoms 0 single 0 -1e-5 0 mol disk 5 rotate 0 0 0 1",
                               "create_atoms 0 single 2e-5 0 0 mol disk 6 rotate 0 0 0 1",
-                              "fix c all sphgran/contact"}),
+                              "fix c all sphgran/contact normal colour"}),
                  "run 0", "penetrates more than 4 other disks at once");
     // a wall through the disk, or outside the box, stops the run
     expect_error(with(scene, {"fix w all sphgran/wall xhi 0.001"}), "run 0",

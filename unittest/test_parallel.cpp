@@ -191,7 +191,7 @@ TEST(Newton, OffAndOnAgree)
             if (command.find("mol disk 3") != std::string::npos)
                 command = "create_atoms 0 single " + std::to_string(2.0 * radius - 0.1 * dp) +
                           " 0 0 mol disk 3 rotate 0 0 0 1";
-        scene.insert(scene.end(), "fix contact all sphgran/contact rim_points 2");
+        scene.insert(scene.end(), "fix contact all sphgran/contact normal colour rim_points 2");
         lmp.cmds(scene);
         lmp.cmd("run 100");
         EXPECT_EQ(lmp.lmp->force->newton_pair, off ? 0 : 1);

@@ -87,7 +87,11 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
   comm_forward = std::max((int) NBOUNDARY, SLOT_COLUMNS);
   comm_reverse = 2;
 
-  bool sides_given = false;
+  // the default law: the outline law on the B-spline curve (a wall without
+  // this fix keeps ContactModel's own default, the colour law, which needs
+  // no rim segments)
+  model->law = ContactModel::OUTLINE;
+  bool sides_given = false, curve_given = false;
   int iarg = 3;
   // a keyword of two words: false for the first, true for the second
   auto one_of_two = [&](const char *first, const char *second, const char *message) {
@@ -114,9 +118,9 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
         model->law = ContactModel::OUTLINE;
       else
         error->all(FLERR,
-                   "Fix sphgran/contact: normal must be 'colour' (the gradient of the other "
-                   "disk's colour field, the default), 'outline' (the overlap of the disks' "
-                   "smooth outlines), 'average' (Eq. 41) or 'central' (along the line of the "
+                   "Fix sphgran/contact: normal must be 'outline' (the overlap of the disks' "
+                   "smooth outlines, the default), 'colour' (the gradient of the other disk's "
+                   "colour field), 'average' (Eq. 41) or 'central' (along the line of the "
                    "particle centres), not {}",
                    arg[iarg + 1]);
       iarg += 2;
@@ -125,8 +129,9 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "curve") == 0) {
       model->smoothing_curve = one_of_two(
           "circles", "bspline",
-          "Fix sphgran/contact: curve must be 'circles' (arcs through the rim particles, the "
-          "default) or 'bspline' (their cubic B-spline), not {}");
+          "Fix sphgran/contact: curve must be 'bspline' (the rim particles' cubic B-spline, "
+          "the default) or 'circles' (arcs through them), not {}");
+      curve_given = true;
       iarg += 2;
       continue;
     }
@@ -175,7 +180,8 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     }
     iarg += 2;
   }
-  if (model->smoothing_curve && model->law != ContactModel::OUTLINE)
+  if (!curve_given) model->smoothing_curve = model->law == ContactModel::OUTLINE;
+  if (curve_given && model->smoothing_curve && model->law != ContactModel::OUTLINE)
     error->all(FLERR,
                "Fix sphgran/contact: curve bspline shapes the outline law's curve; use it "
                "with normal outline");
@@ -1100,7 +1106,8 @@ void FixSPHGranContact::post_force_outline()
       error->all(FLERR,
                  "Fix sphgran/contact: normal outline found {} rim particles without two rim "
                  "neighbours within 1.5 d0 on each side (normals within 90 degrees) at step {}: "
-                 "disks of 7 particles have too few, or a disk came apart; use normal colour",
+                 "disks of fewer than 19 particles have too few for the outline law (the "
+                 "default), or a disk came apart; use normal colour for such disks",
                  gaps, update->ntimestep);
   }
   foreign_pairs_stale = 0;
