@@ -14,8 +14,14 @@ The DEM twin has no stress inside a disk (no Brazilian point); on the
 force-approach curve it is the hooke line calibrated on the 19-particle
 disks, and its cost is the granular step of bench/scaling.csv.
 
+The contact (force-approach, P(phi), Z(phi), the twin's calibration) is
+fix sphgran/contact's default, the outline law on the B-spline curve, for
+disks of 19 particles or more, and the colour law with 2 rim points for the
+7-particle disks, which the outline law does not take (--law colour: the
+colour law with rim points at every size, the chart until 2026-12-21).
+
 Usage: accuracy.py LMP OUT_DIR [--sizes 7 19 37 61 91 127] [--scaling bench/scaling.csv]
-                   [--packing 7 19 37 --dem-calibration out/jamming-dem]
+                   [--packing 7 19 37 61 --dem-calibration out/jamming-dem] [--law outline]
 Writes accuracy.csv, accuracy.md and accuracy.png into OUT_DIR.
 """
 import argparse
@@ -62,6 +68,14 @@ def run(lmp, deck, work, variables):
     return core_seconds, steps
 
 
+def contact_law(law, particles):
+    """the in.jamming / in.calibrate variables of the contact law for disks of
+    this many particles"""
+    if law == "outline" and particles >= 19:
+        return {"normal": "outline", "rim_points": 0, "curve": "bspline"}
+    return {"normal": "colour", "rim_points": 2}
+
+
 def packing_curve(series):
     """Wall pressure and Z without rattlers of the first compression, each
     averaged over phi in bins of 0.01 (plot_jamming.bin_means, as the
@@ -75,13 +89,14 @@ def packing_curve(series):
     return bin_means(phi, p, edges), bin_means(phi, z, edges)
 
 
-def packing_rows(lmp, sizes, calibration):
+def packing_rows(lmp, sizes, calibration, law):
     """One compression of 100 disks by each SPH resolution and the DEM twin."""
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     two = ["mpirun", "-np", "2", "--oversubscribe", lmp]
-    # the colour law with rim points, as measured (7-particle disks need it)
-    scene = ["-var", "N", "100", "-var", "cycles", "1", "-var", "speed", "0.75", "-var", "normal", "colour",
-             "-var", "rim_points", "2"]
+    scene = ["-var", "N", "100", "-var", "cycles", "1", "-var", "speed", "0.75"]
+
+    def variables(particles):
+        return [word for name, value in contact_law(law, particles).items() for word in ("-var", name, str(value))]
     rows, curves = [], {}
     with tempfile.TemporaryDirectory() as work:
         jam, dem = os.path.join(work, "jamming"), os.path.join(work, "jamming-dem")
@@ -93,7 +108,7 @@ def packing_rows(lmp, sizes, calibration):
                        cwd=jam, check=True)
         for n in sizes:
             subprocess.run(two + ["-in", "in.jamming", "-var", "P", str(n), "-log", "log.lammps", "-screen", "none"]
-                           + scene, cwd=jam, check=True, env=env, stdout=subprocess.DEVNULL)
+                           + scene + variables(n), cwd=jam, check=True, env=env, stdout=subprocess.DEVNULL)
             log = open(os.path.join(jam, "log.lammps")).read()
             loop, dt = loops(log)[-1], time_step(log)
             curves[f"SPH {n}"] = packing_curve(os.path.join(jam, "jamming.dat"))
@@ -102,7 +117,7 @@ def packing_rows(lmp, sizes, calibration):
         for name in ("dem-stiffness.19.include", "restitution.19.include"):
             shutil.copy(os.path.join(calibration, name), dem)
         subprocess.run(two + ["-in", "in.jamming-dem", "-var", "P", "19", "-log", "log.lammps", "-screen", "none"]
-                       + scene, cwd=dem,
+                       + scene + variables(19), cwd=dem,
                        check=True, env=env, stdout=subprocess.DEVNULL)
         log = open(os.path.join(dem, "log.lammps")).read()
         loop, dt = loops(log)[-1], time_step(log)
@@ -133,7 +148,10 @@ def main(argv=None):
     parser.add_argument("out_dir")
     parser.add_argument("--sizes", type=int, nargs="+", default=[7, 19, 37, 61, 91, 127])
     parser.add_argument("--scaling", default=os.path.join(HERE, "scaling.csv"))
-    parser.add_argument("--packing", type=int, nargs="*", default=[7, 19, 37])
+    parser.add_argument("--packing", type=int, nargs="*", default=[7, 19, 37, 61])
+    parser.add_argument("--law", choices=["outline", "colour"], default="outline",
+                        help="outline: the outline law (B-spline) from 19 particles on, the colour law "
+                             "with 2 rim points at 7; colour: the colour law with 2 rim points at every size")
     parser.add_argument("--approach-max", type=float, default=50e-6,
                         help="compare force-approach curves up to this approach (m): the 127-particle "
                              "column yields beyond about 50 um")
@@ -164,7 +182,7 @@ def main(argv=None):
             rows.append(dict(method=f"SPH {n}", measure="brazilian", error=max(abs(err_xx), abs(err_yy)),
                              detail=f"sigma_xx {100 * err_xx:+.1f}%, sigma_yy {100 * err_yy:+.1f}% (ring mean, of the point load's)",
                              cost=seconds / simulated_ms))
-            seconds, steps = run(lmp, column, work, {"P": n, "disks": 2, "normal": "colour", "rim_points": 2})
+            seconds, steps = run(lmp, column, work, dict(P=n, disks=2, **contact_law(args.law, n)))
             data = np.loadtxt(os.path.join(work, f"calibrate.{n}.2.dat"), comments="#")
             curves[n] = (data[:, 1], data[:, 2])
             rows.append(dict(method=f"SPH {n}", measure="force-approach", error=None, detail="",
@@ -197,7 +215,7 @@ def main(argv=None):
                          cost=cost))
 
     if args.packing:
-        rows += packing_rows(lmp, args.packing, args.dem_calibration)
+        rows += packing_rows(lmp, args.packing, args.dem_calibration, args.law)
 
     with open(os.path.join(args.out_dir, "accuracy.csv"), "w", newline="") as out:
         writer = csv.DictWriter(out, ["method", "measure", "error", "cost", "detail"])

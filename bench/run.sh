@@ -20,6 +20,6 @@ calibration=$top/build-peers/calibration-19
 mkdir -p "$calibration"
 (cd "$calibration" && runs=$top/out && source "$top/tools/jamming_stage.sh" &&
   stage_decks jamming-dem in.calibrate in.restitution &&
-  calibrate_twin "$top/build-peers/lmp" 19 0.75 colour 2 corrected > /dev/null)
+  calibrate_twin "$top/build-peers/lmp" 19 0.75 outline 0 corrected bspline > /dev/null)
 $py "$top/bench/accuracy.py" "$top/build-peers/lmp" "$top/bench" --dem-calibration "$calibration"
 echo "bench: results in $top/bench (README.md explains them)"
