@@ -11,8 +11,9 @@ millisecond per disk against the error on
     relative difference of their averages over phi in bins of 0.01 from
     0.85 to 0.918.
 The DEM twin has no stress inside a disk (no Brazilian point); on the
-force-approach curve it is the hooke line calibrated on the 19-particle
-disks, and its cost is the granular step of bench/scaling.csv.
+force-approach curve it is the twin's column calibrated on the 19-particle
+disks (hertz for the outline law, a hooke line for the colour law), and its
+cost is the granular step of bench/scaling.csv.
 
 The contact (force-approach, P(phi), Z(phi), the twin's calibration) is
 fix sphgran/contact's default, the outline law on the B-spline curve, for
@@ -201,8 +202,15 @@ def main(argv=None):
             row["error"] = float(np.max(np.abs(diff)))
             row["detail"] = f"largest |F / F_{finest} - 1|, approach {1e6 * args.approach_max / 10:.0f}-{1e6 * args.approach_max:.0f} um"
     if 19 in curves:
-        k = calibrate_dem.fit(os.path.join(args.out_dir, "calibrate.19.2.dat"))[2]
-        diff = k * approach[upper] / reference[upper] - 1
+        # the twin's column of two disks: hertz for the outline law (delta = h F^(2/3)), a hooke line else
+        column_19 = os.path.join(args.out_dir, "calibrate.19.2.dat")
+        if contact_law(args.law, 19)["normal"] == "outline":
+            h = calibrate_dem.fit_hertz(column_19)[2]
+            twin, twin_detail = (approach[upper] / h) ** 1.5, f"hertz, delta = {h:.4g} F^(2/3)"
+        else:
+            k = calibrate_dem.fit(column_19)[2]
+            twin, twin_detail = k * approach[upper], f"hooke line k = {k:.4g} N/m per m"
+        diff = twin / reference[upper] - 1
         granular = None
         if os.path.exists(args.scaling):
             rates = [float(r["median_atom_steps_per_s"]) for r in csv.DictReader(open(args.scaling))
@@ -211,7 +219,7 @@ def main(argv=None):
         # one DEM disk a step of 6.4e-7 s (in.jamming-dem for 19-particle calibration)
         cost = (1.0 / granular) / (6.4e-7 * 1e3) if granular else float("nan")
         rows.append(dict(method="DEM (calibrated on SPH 19)", measure="force-approach",
-                         error=float(np.max(np.abs(diff))), detail=f"hooke line k = {k:.4g} N/m per m",
+                         error=float(np.max(np.abs(diff))), detail=twin_detail,
                          cost=cost))
 
     if args.packing:

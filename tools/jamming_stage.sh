@@ -21,7 +21,8 @@ stage_decks() {
 # disks) and the restitution (a bounce at SPEED) of the DEM twin for disks of
 # P particles whose contact pair force has fix sphgran/contact normal NORMAL
 # rim_points RIM_POINTS (and curve CURVE with the outline law), and
-# pair_style sphgran/elastic momentum MOMENTUM
+# pair_style sphgran/elastic momentum MOMENTUM; hertz contacts for the
+# outline law, hooke for the others
 calibrate_twin() {
   local lmp=$1 p=$2 speed=$3 normal=$4 rim_points=$5 momentum=$6 curve=$7
   shift 7
@@ -29,7 +30,11 @@ calibrate_twin() {
   for d in 1 2; do
     "$lmp" -in in.calibrate -var P "$p" "${contact[@]}" -var disks $d -log "log.calibrate.$d" -screen none
   done
-  /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" "$@"
+  # the outline law's columns follow F ~ delta^1.5 (hertz), the other laws'
+  # are close to straight lines (hooke); a --model in the options wins
+  local model=hooke
+  [ "$normal" = outline ] && model=hertz
+  /usr/bin/python3 "$top/tools/calibrate_dem.py" "calibrate.$p.1.dat" "calibrate.$p.2.dat" "dem-stiffness.$p.include" --model "$model" "$@"
   "$lmp" -in in.restitution -var P "$p" "${contact[@]}" -var speed "$speed" -log log.restitution -screen none
   grep "^restitution:" log.restitution
 }

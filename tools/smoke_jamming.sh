@@ -2,7 +2,8 @@
 # A seconds-long run of the jamming decks (100 disks of 7 particles with the
 # colour law, one fast cycle; and the start of a cycle of 19-particle disks
 # with the decks' default outline law), of the DEM twin's calibration and
-# run, and of the figure tool, so that the test suite catches a broken deck
+# run (hooke for the colour law, hertz for the outline law), and of the
+# figure tool, so that the test suite catches a broken deck
 # or tool.
 #   tools/smoke_jamming.sh LMP WORKDIR
 set -euo pipefail
@@ -29,6 +30,31 @@ calibrate_twin "$lmp" 7 5 colour 0 corrected circles
 "$lmp" -in in.jamming-dem "${fast[@]}" -log log.lammps -screen none
 dem_rows=$(grep -cv '^#' jamming-dem.dat)
 [ "$dem_rows" -gt 10 ] || { echo "smoke_jamming: only $dem_rows rows in jamming-dem.dat" >&2; exit 1; }
+# the outline law's twin has hertz contacts, from 19-particle disks; the
+# fit first recovers the stiffnesses of columns made of hertz contacts
+mkdir -p "$work/hertz" && cd "$work/hertz"
+/usr/bin/python3 - <<'EOF'
+import numpy as np
+radius, kn_wall, kn_disk = 3.026e-3, 2.0e12, 1.0e12
+force = np.linspace(0.0, 5e4, 200)
+one = 2 * (force / (kn_wall * np.sqrt(radius))) ** (2 / 3)
+two = one + (force / (kn_disk * np.sqrt(radius / 2))) ** (2 / 3)
+for disks, approach in ((1, one), (2, two)):
+    np.savetxt(f"synthetic.{disks}.dat", np.c_[np.arange(len(force)), approach, force])
+EOF
+/usr/bin/python3 "$top/tools/calibrate_dem.py" synthetic.1.dat synthetic.2.dat synthetic.include --model hertz > /dev/null
+awk '$2 == "kn_disk" { d = $4 } $2 == "kn_wall" { w = $4 }
+     END { exit !(d > 0.999999e12 && d < 1.000001e12 && w > 1.999999e12 && w < 2.000001e12) }' synthetic.include ||
+  { echo "smoke_jamming: the hertz fit does not recover its columns' stiffnesses" >&2; cat synthetic.include >&2; exit 1; }
+stage_decks jamming-dem in.calibrate in.restitution in.jamming-dem
+calibrate_twin "$lmp" 19 5 outline 0 corrected bspline > calibration.txt
+grep -q "^variable *dem_model index hertz" dem-stiffness.19.include ||
+  { echo "smoke_jamming: the outline law's twin is not hertz" >&2; exit 1; }
+"$lmp" -in in.jamming-dem -var N 100 -var P 19 -var cycles 1 -var speed 20 -var hold_transits 1 -log log.lammps -screen none
+grep -q "^pair_coeff *\* \* hertz " log.lammps ||
+  { echo "smoke_jamming: in.jamming-dem did not run hertz contacts" >&2; exit 1; }
+[ "$(grep -cv '^#' jamming-dem.dat)" -gt 10 ] || { echo "smoke_jamming: the hertz twin wrote too few rows" >&2; exit 1; }
+cd "$work/jamming-dem"
 
 cd "$work"
 /usr/bin/python3 "$top/tools/plot_jamming.py" jamming figures --dem jamming-dem > summary.txt
