@@ -52,6 +52,11 @@ Variants (each a candidate cure):
                       zero for every solution of elasticity, so it does not bias
                       the smooth field as hourglass control does, and it sees the
                       odd-even mode the first derivatives miss
+  --divergence-form   the momentum equation at the particles whose kernel lies
+                      inside the disk as the corrected gradient of the stress,
+                      f_i = V_i sum_j V_j (sigma_j - sigma_i) c_ij (zero for a
+                      uniform stress and exact for a linear one, but not
+                      conservative), the pair style's elsewhere
   --fem               not SPH: linear triangles on the Delaunay triangulation of the
                       same particles, the same loads, each node's stress the area-
                       weighted mean of its triangles', against the closed form of
@@ -67,7 +72,7 @@ Usage: brazilian_static_model.py [--particles 61 127] [--plain] [--volumes annul
                                  [--hexagonal-core 2] [--uniform-stress]
                                  [--hourglass 5 --hourglass-order 0] [--spread 30]
                                  [--ring-modes] [--relaxed 1.2] [--equilibrium-penalty 0.3]
-                                 [--fem]
+                                 [--fem] [--divergence-form]
 """
 import argparse
 import math
@@ -416,10 +421,30 @@ def fem_centre_errors(points, spacing, rings):
     return nodal[np.argmin(radius), :2] / centre - 1, nodal[ring, :2].mean(axis=0) / ring_mean - 1
 
 
+def divergence_stiffness(points, volumes, weights, strain, hooke, h):
+    """-V_i (div sigma)_i with the divergence from the corrected gradient of the
+    particles' stresses, sum_j V_j (sigma_j - sigma_i) c_ij, as rows over u"""
+    n = len(points)
+    divergence = np.zeros((2 * n, 3 * n))    # (sigma_xx, sigma_yy, sigma_xy) per particle
+    for i, (near, c) in enumerate(weights):
+        for k, j in enumerate(near):
+            for column, sign in ((j, volumes[j]), (i, -volumes[j])):
+                divergence[2 * i, 3 * column] += sign * c[k, 0]
+                divergence[2 * i, 3 * column + 2] += sign * c[k, 1]
+                divergence[2 * i + 1, 3 * column + 2] += sign * c[k, 0]
+                divergence[2 * i + 1, 3 * column + 1] += sign * c[k, 1]
+    stress = np.kron(np.eye(n), hooke) @ strain
+    return -np.repeat(volumes, 2)[:, None] * (divergence @ stress)
+
+
 def centre_errors(points, spacing, volumes, weights, h=0.0, hourglass=0.0, hourglass_order=1,
-                  rings=0, spread=0.0, modes=False, penalty=0.0):
+                  rings=0, spread=0.0, modes=False, penalty=0.0, divergence=False):
     n = len(points)
     strain, hooke, stiffness = elastic_operator(points, volumes, weights)
+    if divergence:
+        inside = np.repeat(np.hypot(points[:, 0], points[:, 1]) + 2 * h < RADIUS * (1 - 1e-9), 2)
+        stiffness = np.where(inside[:, None], divergence_stiffness(points, volumes, weights, strain, hooke, h),
+                             stiffness)
     if hourglass > 0.0:
         stiffness += hourglass_stiffness(points, volumes, weights, h, hourglass, hourglass_order)
     if penalty > 0.0:
@@ -453,6 +478,7 @@ def main(argv=None):
     parser.add_argument("--relaxed", type=float, default=0.0, metavar="REACH")
     parser.add_argument("--h-ratio", type=float, default=1.5, metavar="H_OVER_DP")
     parser.add_argument("--equilibrium-penalty", type=float, default=0.0, metavar="ALPHA")
+    parser.add_argument("--divergence-form", action="store_true")
     parser.add_argument("--fem", action="store_true")
     args = parser.parse_args(argv)
     print("particles  centre xx   centre yy   ring xx   ring yy   (against the exact field's same reading)"
@@ -477,7 +503,8 @@ def main(argv=None):
             weights = uniform_stress_weights(points, volumes, h, weights)
         centre, ring, softest, modes = centre_errors(points, spacing, volumes, weights, h, args.hourglass,
                                                      args.hourglass_order, rings, args.spread,
-                                                     args.ring_modes, args.equilibrium_penalty)
+                                                     args.ring_modes, args.equilibrium_penalty,
+                                                     args.divergence_form)
         print(f"{n:9d}  {100 * centre[0]:+9.1f}%  {100 * centre[1]:+9.1f}%  {100 * ring[0]:+7.1f}%  "
               f"{100 * ring[1]:+7.1f}%   " + " ".join(f"{v:.4f}" for v in softest))
         for k, breathing, radial, tangential in modes:
