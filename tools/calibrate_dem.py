@@ -83,6 +83,12 @@ def main(argv=None):
                              "F ~ delta^1.5; hooke for the colour law and the particle normals (nearly straight)")
     parser.add_argument("--radius", type=float, default=3.026e-3, help="the disks' radius R (m)")
     args = parser.parse_args(argv)
+    # the one-disk column is the cleaner of the two (the two-disk column rings)
+    deviation = {"hooke": fit(args.one_disk)[3], "hertz": fit_hertz(args.one_disk)[3]}
+    other = "hooke" if args.model == "hertz" else "hertz"
+    if deviation[other] < deviation[args.model] / 3:
+        print(f"calibrate_dem: note: the one-disk column is {100 * deviation[args.model]:.0f}% off the {args.model} fit "
+              f"and {100 * deviation[other]:.0f}% off a {other} one: --model {other} fits it better", file=sys.stderr)
     if args.model == "hertz":
         return hertz_twin(args)
     curves = [fit(args.one_disk), fit(args.two_disks)]
