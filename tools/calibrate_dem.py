@@ -26,7 +26,9 @@ deviation of F over the upper 90% of the approach).
 With --model hertz (the default, for the outline law, fix sphgran/contact's
 default) the twin's contacts are LAMMPS GRANULAR hertz, F = kn
 sqrt(R_eff delta) delta (R_eff = R against a wall, R / 2 between equal
-disks of radius R, --radius, the package's 3.026 mm by default): the
+disks of radius R, read from the first line of the one-disk column, which
+in.calibrate writes, or --radius; 3.026 mm, the package's, for columns
+that name none): the
 outline law's penalty integrated over the overlap of two round outlines
 grows so (Eq. 36's traction lambda_2 p over a width proportional to
 sqrt(R_eff p)), and the SPH columns follow F ~ delta^1.5 within a few
@@ -40,6 +42,7 @@ twin's time step uses (kn_step: the disk-disk contact's tangent stiffness
 at an overlap of 0.1 R, the twin's limit of validity).
 """
 import argparse
+import re
 import sys
 
 import numpy as np
@@ -72,6 +75,13 @@ def fit_hertz(path):
     return approach, force, h, deviation
 
 
+def column_radius(path):
+    """the disks' radius that in.calibrate names on the column's first line, or None"""
+    with open(path) as column:
+        found = re.search(r"disk radius R ([-+0-9.eE]+) m", column.readline())
+    return float(found.group(1)) if found else None
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("one_disk")
@@ -81,8 +91,11 @@ def main(argv=None):
     parser.add_argument("--model", choices=["hooke", "hertz"], default="hertz",
                         help="hertz for the outline law (fix sphgran/contact's default), whose columns follow "
                              "F ~ delta^1.5; hooke for the colour law and the particle normals (nearly straight)")
-    parser.add_argument("--radius", type=float, default=3.026e-3, help="the disks' radius R (m)")
+    parser.add_argument("--radius", type=float,
+                        help="the disks' radius R (m); by default the one the column names, else 3.026e-3")
     args = parser.parse_args(argv)
+    if args.radius is None:
+        args.radius = column_radius(args.one_disk) or 3.026e-3
     # the one-disk column is the cleaner of the two (the two-disk column rings)
     deviation = {"hooke": fit(args.one_disk)[3], "hertz": fit_hertz(args.one_disk)[3]}
     other = "hooke" if args.model == "hertz" else "hertz"

@@ -35,12 +35,14 @@ dem_rows=$(grep -cv '^#' jamming-dem.dat)
 mkdir -p "$work/hertz" && cd "$work/hertz"
 /usr/bin/python3 - <<'EOF'
 import numpy as np
-radius, kn_wall, kn_disk = 3.026e-3, 2.0e12, 1.0e12
+# disks of another radius than the package's, named on the first line as in.calibrate does
+radius, kn_wall, kn_disk = 5e-3, 2.0e12, 1.0e12
 force = np.linspace(0.0, 5e4, 200)
 one = 2 * (force / (kn_wall * np.sqrt(radius))) ** (2 / 3)
 two = one + (force / (kn_disk * np.sqrt(radius / 2))) ** (2 / 3)
 for disks, approach in ((1, one), (2, two)):
-    np.savetxt(f"synthetic.{disks}.dat", np.c_[np.arange(len(force)), approach, force])
+    np.savetxt(f"synthetic.{disks}.dat", np.c_[np.arange(len(force)), approach, force],
+               header=f"disk radius R {radius} m")
 EOF
 /usr/bin/python3 "$top/tools/calibrate_dem.py" synthetic.1.dat synthetic.2.dat synthetic.include --model hertz > /dev/null
 awk '$2 == "kn_disk" { d = $4 } $2 == "kn_wall" { w = $4 }
