@@ -24,14 +24,16 @@ Load paths (--law):
               integral; its circles differ from the cubic by 4e-4 d0)
   bspline     the uniform cubic B-spline of the rim particles sampled densely:
               a smoothing curve whose weights spread each sample over three
-              or four particles (a candidate cure, not in the package)
+              or four particles (the outline law's curve bspline); with
+              --degree 5 or 7 the quintic or septic B-spline, over six or
+              eight (candidates, not in the package)
   spread      the outline's points (the Catmull-Rom curve), each loading the
               particles by the B-spline's weights plus the least change that
               places it there (sum 1, first moment the point: both momenta
               exact, as the outline law's weights; a candidate cure)
 
 Usage: registration_static_model.py [--particles 37 61 127] [--law outline]
-                                    [--squeeze 0.1] [--turns 12]
+                                    [--squeeze 0.1] [--turns 12] [--degree 3]
 """
 import argparse
 import math
@@ -46,8 +48,20 @@ def catmull_rom_weights(t):
                      (t + 4 * t * t - 3 * t ** 3) / 2, (-t * t + t ** 3) / 2])
 
 
-def bspline_weights(t):
-    return np.array([(1 - t) ** 3, 3 * t ** 3 - 6 * t * t + 4, -3 * t ** 3 + 3 * t * t + 3 * t + 1, t ** 3]) / 6
+def bspline_weights(t, degree=3):
+    """the uniform B-spline's weights at t of a segment for its degree + 1
+    control points, from (degree - 1) / 2 before the segment's first particle
+    on (degree odd): the cardinal B-spline sum_k (-1)^k C(n+1, k) (x - k)_+^n / n!"""
+    def cardinal(x):
+        return sum((-1) ** k * math.comb(degree + 1, k) * max(x - k, 0.0) ** degree
+                   for k in range(degree + 2)) / math.factorial(degree)
+    return np.array([cardinal(t + degree - m) for m in range(degree + 1)])
+
+
+def control_points(rim, k, degree):
+    """the rim particles that weigh on segment k (from rim[k] to rim[k + 1])"""
+    first = k - (degree - 1) // 2
+    return [rim[(first + m) % len(rim)] for m in range(degree + 1)]
 
 
 def placed_weights(base, quad, points, target):
@@ -58,7 +72,7 @@ def placed_weights(base, quad, points, target):
     return base + a.T @ np.linalg.solve(a @ a.T, c - a @ base)
 
 
-def samples(points, rim, law, points_between, dense=24):
+def samples(points, rim, law, points_between, degree=3, dense=24):
     """per sample: the four rim particles (prev, a, b, next), their weights, and the
     sample's share of a rim spacing"""
     out = []
@@ -78,10 +92,13 @@ def samples(points, rim, law, points_between, dense=24):
             out.append((quad, np.array([0.0, 1.0, 0.0, 0.0]), share))
             for p in range(1, points_between + 1):
                 out.append((quad, catmull_rom_weights(p * share), share))
-        else:
-            weights = catmull_rom_weights if law == "outline" else bspline_weights
+        elif law == "outline":
             for p in range(dense):
-                out.append((quad, weights((p + 0.5) / dense), 1.0 / dense))
+                out.append((quad, catmull_rom_weights((p + 0.5) / dense), 1.0 / dense))
+        else:
+            spread = control_points(rim, k, degree)
+            for p in range(dense):
+                out.append((spread, bspline_weights((p + 0.5) / dense, degree), 1.0 / dense))
     return out
 
 
@@ -133,6 +150,7 @@ def main(argv=None):
     parser.add_argument("--points-between", type=int, default=2)
     parser.add_argument("--squeeze", type=float, default=0.1, help="each wall's approach, in d0")
     parser.add_argument("--turns", type=int, default=12, help="orientations across one rim spacing")
+    parser.add_argument("--degree", type=int, choices=[3, 5, 7], default=3, help="the B-spline's (--law bspline)")
     args = parser.parse_args(argv)
     print(f"law {args.law}: the walls' torque / (F_n R) over {args.turns} turns of one rim spacing,"
           f" squeeze {args.squeeze} d0 at each wall")
@@ -157,9 +175,11 @@ def main(argv=None):
             _, _, stiffness = elastic_operator(points, volumes, corrected_weights(points, volumes, 1.5 * spacing))
             shrink = 0.0
             if args.law == "bspline":
-                shrink = rim_radius - np.hypot(*(bspline_weights(0.0) @ points[[rim[-1], rim[0], rim[1], rim[2]]]))
+                shrink = rim_radius - np.hypot(*(bspline_weights(0.0, args.degree) @
+                                                 points[control_points(rim, 0, args.degree)]))
             force, torque = wall_torque(points, spacing, stiffness,
-                                        samples(points, rim, args.law, args.points_between), args.squeeze,
+                                        samples(points, rim, args.law, args.points_between, args.degree),
+                                        args.squeeze,
                                         contact_stiffness * spacing, shrink)
             ratios.append(torque / (force * RADIUS))
         ratios = np.array(ratios)
