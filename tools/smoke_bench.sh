@@ -2,8 +2,8 @@
 # A seconds-long subset of the benchmark suite, so that the test suite
 # catches a broken bench script or deck: four cells of the stability map
 # (which must classify as the full map does), the accuracy measures at 19
-# and 37 particles, and the scaling driver on its smallest lattice for the
-# decks that need no MACHDYN.
+# and 37 particles, the scaling driver on its smallest lattice for the
+# decks that need no MACHDYN, and the rolling disk once.
 #   tools/smoke_bench.sh LMP WORKDIR
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,4 +18,7 @@ test -s "$work/accuracy.png"
 /usr/bin/python3 "$top/bench/run_scaling.py" "$lmp" --sizes 32 --repeats 1 --ranks 1 --decks sphgran granular \
   --output "$work/scaling" > /dev/null
 test -s "$work/scaling.png"
-echo "smoke_bench: stability, accuracy and scaling scripts ran"
+(cd "$top/bench/rolling_disk" && "$lmp" -in in.rolling -log none -var P 37 -var load walls -var Romega 1 \
+  -var output "$work/rolling.dat" > /dev/null)
+test "$(grep -vc '^#' "$work/rolling.dat")" -gt 100
+echo "smoke_bench: stability, accuracy, scaling and rolling scripts ran"
