@@ -56,7 +56,6 @@ grep -q "^variable *dem_model index hertz" dem-stiffness.19.include ||
 grep -q "^pair_coeff *\* \* hertz " log.lammps ||
   { echo "smoke_jamming: in.jamming-dem did not run hertz contacts" >&2; exit 1; }
 [ "$(grep -cv '^#' jamming-dem.dat)" -gt 10 ] || { echo "smoke_jamming: the hertz twin wrote too few rows" >&2; exit 1; }
-cd "$work/jamming-dem"
 
 cd "$work"
 /usr/bin/python3 "$top/tools/plot_jamming.py" jamming figures --dem jamming-dem > summary.txt
