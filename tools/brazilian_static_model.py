@@ -63,6 +63,14 @@ Variants (each a candidate cure):
                       the polygon through the rim particles (radius rings dp, not
                       R: the triangles end there): what a standard discretisation
                       with these nodes gives
+  --lattice-modes     not the disk: a patch of a regular hexagonal lattice (radius
+                      10.5 dp, the decks' h = 1.5 dp) and the strain the corrected
+                      gradient reads at its particles whose kernel lies inside it
+                      for the three modes whose displacement alternates between
+                      rows of the lattice (wave vectors half a reciprocal vector,
+                      k . x_ij a multiple of pi for every pair), against that of
+                      a uniform stretch: whether a regular lattice escapes the
+                      collocated gradient's zero-energy modes
   --ring-modes        per ring: the radial displacement's mean and cos 2 theta
                       parts, and the tangential one's sin 2 theta part, over
                       r and over the closed form's centre strain (a linear
@@ -72,7 +80,7 @@ Usage: brazilian_static_model.py [--particles 61 127] [--plain] [--volumes annul
                                  [--hexagonal-core 2] [--uniform-stress]
                                  [--hourglass 5 --hourglass-order 0] [--spread 30]
                                  [--ring-modes] [--relaxed 1.2] [--equilibrium-penalty 0.3]
-                                 [--fem] [--divergence-form]
+                                 [--fem] [--divergence-form] [--lattice-modes]
 """
 import argparse
 import math
@@ -387,6 +395,30 @@ def equilibrium_penalty_stiffness(points, volumes, h, hooke, spacing, rings, alp
     return k
 
 
+def lattice_mode_strains(h_ratio, radius=10.5):
+    """the largest strain the corrected gradient reads at the particles of a
+    hexagonal patch (spacing 1) whose kernel lies inside it, for unit
+    displacements alternating between rows (the three M points of the
+    Brillouin zone, each displacement direction), and for a uniform stretch of
+    0.01 along x"""
+    rows = math.sqrt(3) / 2
+    points = np.array([(a + 0.5 * b, b * rows) for a in range(-13, 14) for b in range(-13, 14)
+                       if (a + 0.5 * b) ** 2 + (b * rows) ** 2 < radius ** 2])
+    n, h = len(points), h_ratio
+    strain, _, _ = elastic_operator(points, np.full(n, rows), corrected_weights(points, np.full(n, rows), h))
+    inner = np.hypot(points[:, 0], points[:, 1]) < radius - 2 * h - 0.5
+    largest = []
+    for wave in ((math.pi, -math.pi / math.sqrt(3)), (0.0, 2 * math.pi / math.sqrt(3)),
+                 (math.pi, math.pi / math.sqrt(3))):
+        for direction in (0, 1):
+            u = np.zeros(2 * n)
+            u[direction::2] = np.cos(points @ np.array(wave))
+            largest.append(np.abs((strain @ u).reshape(n, 3)[inner]).max())
+    u = np.zeros(2 * n)
+    u[0::2] = 0.01 * points[:, 0]
+    return largest, np.abs((strain @ u).reshape(n, 3)[inner]).max()
+
+
 def fem_centre_errors(points, spacing, rings):
     """linear triangles on the particles (their Delaunay triangulation): the
     centre node's and the first ring's stresses against the closed form of
@@ -480,7 +512,13 @@ def main(argv=None):
     parser.add_argument("--equilibrium-penalty", type=float, default=0.0, metavar="ALPHA")
     parser.add_argument("--divergence-form", action="store_true")
     parser.add_argument("--fem", action="store_true")
+    parser.add_argument("--lattice-modes", action="store_true")
     args = parser.parse_args(argv)
+    if args.lattice_modes:
+        largest, stretch = lattice_mode_strains(args.h_ratio)
+        print(f"hexagonal lattice, h = {args.h_ratio} dp: largest strain of the six row-alternating unit modes "
+              + " ".join(f"{v:.1e}" for v in largest) + f"; of a uniform stretch 0.01: {stretch:.4f}")
+        return 0
     print("particles  centre xx   centre yy   ring xx   ring yy   (against the exact field's same reading)"
           "   softest deformations")
     for n in args.particles:
