@@ -63,7 +63,7 @@ public:
     }
 
     // per-atom values by atom ID (1..natoms), the same on every rank
-    enum Field { X, Y, VX, VY, RHO, ESPH, SXX, SYY, SXY, MASS };
+    enum Field { X, Y, VX, VY, RHO, ESPH, SXX, SYY, SXY, MASS, FX, FY };
     std::vector<double> gather(Field field)
     {
         const auto natoms = (int)lmp->atom->natoms;
@@ -102,6 +102,12 @@ public:
                     break;
                 case MASS:
                     value = atom->rmass[i];
+                    break;
+                case FX:
+                    value = atom->f[i][0];
+                    break;
+                case FY:
+                    value = atom->f[i][1];
                     break;
             }
             local[atom->tag[i] - 1] = value;

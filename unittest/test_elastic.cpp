@@ -118,7 +118,9 @@ namespace {
 
 // the largest relative deviation of kinetic plus internal energy of the
 // vibrating disk (breathing plus an elliptic mode) over `periods` breathing
-// periods (about 64 steps of 1e-7 s each), sampled every 8 steps
+// periods (about 64 steps of 1e-7 s each), sampled every 8 steps: kinetic
+// plus internal energy plus the potential energy (hourglass control's; zero
+// without it)
 double vibrating_disk_energy_deviation(const std::string &pair_options, int periods)
 {
     Lammps lmp;
@@ -127,8 +129,8 @@ double vibrating_disk_energy_deviation(const std::string &pair_options, int peri
               "fix int all sphgran/integrate", "variable vx atom 1.5*x/" + std::to_string(RADIUS),
               "variable vy atom 0.5*y/" + std::to_string(RADIUS), "velocity all set v_vx v_vy NULL",
               "compute ke all ke", "compute e all property/atom esph", "variable me atom mass*c_e",
-              "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie",
-              "thermo_style custom step v_etot", "run 0"});
+              "compute ie all reduce sum v_me", "variable etot equal c_ke+c_ie+pe",
+              "thermo_style custom step pe v_etot", "run 0"});
     const double e0 = lmp.equal("v_etot");
     double worst    = 0.0;
     for (int k = 0; k < 8 * periods; k++) {
@@ -290,6 +292,134 @@ TEST(TotalLagrangian, QuadraticGradientIsExactForQuadraticDisplacements)
         if (gradient == "quadratic") EXPECT_LT(worst, 1e-12);
         ::testing::Test::RecordProperty("density_error_over_strain_" + gradient, as_text(worst));
     }
+}
+
+namespace {
+
+// a 37-particle disk in the total form (pair options `options`), its
+// reference where the template puts it, its particles then moved by a
+// random field of up to 2e-5 m (seeded: the same for every option) and
+// evaluated (run 0)
+void randomly_strained_disk(Lammps &lmp, const std::string &options)
+{
+    lmp.cmds(disk_scene(37, "lagrangian total " + options));
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "thermo_style custom step pe", "run 0",
+              "displace_atoms all random 2e-5 2e-5 0 4711 units box", "run 0"});
+}
+
+} // namespace
+
+// hourglass control (sphgran_elastic.h): its force is minus the gradient of
+// its energy E = sum k_ij delta_ij^2 / 2 (the pair style's potential energy,
+// pe). The force it adds to a randomly strained disk (with it minus without
+// it, at the same positions) against central differences of pe, 1e-9 m
+// about each of three particles (centre, first ring, rim) in x and y: the
+// differences' truncation error is (1e-9 / 2e-5)^2 of the force, their
+// round-off 1e-16 pe / 1e-9 m, both below 1e-8 of the largest force
+// (measured 8e-11 of it); and it is a force of an energy that translation and
+// rotation leave unchanged, so it sums to zero, and so does its moment
+TEST(Hourglass, ForceIsMinusTheGradientOfItsEnergy)
+{
+    Lammps with, without;
+    randomly_strained_disk(with, "hourglass 5");
+    randomly_strained_disk(without, "");
+    const auto x = with.gather(Lammps::X), y = with.gather(Lammps::Y);
+    const auto fx5 = with.gather(Lammps::FX), fy5 = with.gather(Lammps::FY);
+    const auto fx0 = without.gather(Lammps::FX), fy0 = without.gather(Lammps::FY);
+    std::vector<double> fx(x.size()), fy(x.size());
+    double largest = 0.0, sum_x = 0.0, sum_y = 0.0, moment = 0.0;
+    for (size_t i = 0; i < x.size(); i++) {
+        fx[i]   = fx5[i] - fx0[i];
+        fy[i]   = fy5[i] - fy0[i];
+        largest = std::max({largest, std::fabs(fx[i]), std::fabs(fy[i])});
+        sum_x += fx[i];
+        sum_y += fy[i];
+        moment += x[i] * fy[i] - y[i] * fx[i];
+    }
+    EXPECT_GT(with.equal("pe"), 0.0);
+    EXPECT_EQ(without.equal("pe"), 0.0);
+    EXPECT_LT(std::fabs(sum_x) + std::fabs(sum_y), 1e-10 * largest);
+    EXPECT_LT(std::fabs(moment), 1e-10 * largest * RADIUS);
+    const double step = 1e-9;
+    double worst      = 0.0;
+    for (int id : {1, 10, 37}) {
+        with.cmd("group probe id " + std::to_string(id));
+        for (int direction = 0; direction < 2; direction++) {
+            auto move = [&](double by) {
+                const double dx = direction == 0 ? by : 0.0, dy = direction == 1 ? by : 0.0;
+                char line[128];
+                snprintf(line, sizeof(line), "displace_atoms probe move %.17g %.17g 0 units box",
+                         dx, dy);
+                with.cmds({line, "run 0"});
+                return with.equal("pe");
+            };
+            const double ahead = move(step), behind = move(-2.0 * step);
+            move(step);
+            const double derivative = -(ahead - behind) / (2.0 * step);
+            const double force      = direction == 0 ? fx[id - 1] : fy[id - 1];
+            worst                   = std::max(worst, std::fabs(derivative - force) / largest);
+        }
+        with.cmd("group probe delete");
+    }
+    EXPECT_LT(worst, 1e-8);
+    ::testing::Test::RecordProperty("hourglass_force_against_energy_gradient", as_text(worst));
+}
+
+// A homogeneous deformation (x -> M X: stretch, shear and a turn of 0.3
+// rad) gives every pair exactly the length F predicts: no hourglass
+// energy (below 1e-20 of the random strain's), and the same forces as
+// without it (1e-9 of the largest elastic force; measured 2e-15)
+TEST(Hourglass, HomogeneousDeformationsFeelNone)
+{
+    double random_energy = 0.0, energy = 0.0;
+    std::vector<double> force[2];
+    for (int k = 0; k < 2; k++) {
+        Lammps lmp;
+        if (k == 0) {
+            randomly_strained_disk(lmp, "hourglass 5");
+            random_energy = lmp.equal("pe");
+        }
+        Lammps affine;
+        affine.cmds(disk_scene(37, k == 0 ? "lagrangian total hourglass 5" : "lagrangian total"));
+        affine.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                     "fix int all sphgran/integrate", "thermo_style custom step pe", "run 0",
+                     "variable nx atom 0.96*x-0.28*y", "variable ny atom 0.30*x+0.97*y",
+                     "set group all x v_nx y v_ny", "run 0"});
+        if (k == 0) energy = affine.equal("pe");
+        force[k]      = affine.gather(Lammps::FX);
+        const auto fy = affine.gather(Lammps::FY);
+        force[k].insert(force[k].end(), fy.begin(), fy.end());
+    }
+    double largest = 0.0, difference = 0.0;
+    for (size_t i = 0; i < force[0].size(); i++) {
+        largest    = std::max(largest, std::fabs(force[1][i]));
+        difference = std::max(difference, std::fabs(force[0][i] - force[1][i]));
+    }
+    EXPECT_GT(random_energy, 0.0);
+    EXPECT_LT(energy, 1e-20 * random_energy);
+    EXPECT_LT(difference, 1e-9 * largest);
+    ::testing::Test::RecordProperty("hourglass_affine_force_difference",
+                                    as_text(difference / largest));
+}
+
+// With hourglass control the total form keeps what it kept without it: a
+// strained, spinning disk its angular momentum to round-off over 10,000
+// steps (1e-8 asserted, as without), and the vibrating disk its kinetic,
+// internal and hourglass energy within 0.5% over 30 periods (as without)
+TEST(Hourglass, KeepsAngularMomentumAndEnergy)
+{
+    for (int particles : {61, 127}) {
+        const double change =
+            spinning_disk_angular_momentum_change(particles, "lagrangian total hourglass 5", 10000);
+        EXPECT_LT(std::fabs(change), 1e-8) << particles;
+        ::testing::Test::RecordProperty(
+            "angular_momentum_change_hourglass_" + std::to_string(particles), as_text(change));
+    }
+    const double energy =
+        vibrating_disk_energy_deviation("viscosity off lagrangian total hourglass 5", 30);
+    EXPECT_LT(energy, 0.005);
+    ::testing::Test::RecordProperty("energy_deviation_30_periods_hourglass", as_text(energy));
 }
 
 // A standing compressive wave in a body periodic in x and y (uniaxial strain)

@@ -69,6 +69,15 @@ TEST(BadInput, PairStyleKeywords)
     expect_error(setup, "pair_style sphgran/elastic gradient quadratic",
                  "gradient quadratic fits the reference configuration: it needs 'lagrangian "
                  "total'");
+    expect_error(setup, "pair_style sphgran/elastic hourglass 5",
+                 "hourglass compares each pair's length with what the deformation gradient F "
+                 "predicts, and only the total form has F: it needs 'lagrangian total'");
+    expect_error(setup, "pair_style sphgran/elastic lagrangian total hourglass -1",
+                 "hourglass alpha must be >= 0");
+    expect_error(setup, "pair_style sphgran/elastic lagrangian total hourglass",
+                 "hourglass needs its alpha");
+    expect_error(setup, "pair_style sphgran/elastic lagrangian total hourglass strong",
+                 "Expected floating point");
     // a repeated pair_style starts from the defaults: lagrangian total is gone
     auto repeated = setup;
     repeated.push_back("pair_style sphgran/elastic lagrangian total");

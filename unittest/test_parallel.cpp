@@ -42,9 +42,10 @@ TEST(Parallel, OneRankAndTwoRanksAgree)
     if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
 
     // the updated form (the default) and lagrangian total, whose reference
-    // positions, volumes and fits reach the ghosts through fix STORE/ATOM
-    for (const std::string options :
-         {"", "lagrangian total", "lagrangian total gradient quadratic"}) {
+    // positions, volumes and fits reach the ghosts through fix STORE/ATOM;
+    // with hourglass control, F goes to the ghosts and A_i comes back
+    for (const std::string options : {"", "lagrangian total", "lagrangian total gradient quadratic",
+                                      "lagrangian total hourglass 5"}) {
         State serial(9);
         if (me == 0) {
             Lammps lmp(MPI_COMM_SELF);
@@ -130,8 +131,8 @@ void expect_restart_continues_with(const std::string &pair_options)
 // gradient quadratic fits them again at the restarted run's setup
 TEST(Restart, ContinuesAsIfNotStopped)
 {
-    for (const std::string options :
-         {"", "lagrangian total", "lagrangian total gradient quadratic"}) {
+    for (const std::string options : {"", "lagrangian total", "lagrangian total gradient quadratic",
+                                      "lagrangian total hourglass 5"}) {
         SCOPED_TRACE(options);
         expect_restart_continues_with(options);
     }
@@ -178,14 +179,18 @@ TEST(Restart, NewVelocitiesStartAfresh)
 // no reverse communication of the gradient sums) gives the same run as
 // newton on: the three disks, the third pressed into the first (overlap
 // 0.1 dp) and held there by the colour law with rim points, 100 steps; the
-// sums run in another order, so round-off apart.
-TEST(Newton, OffAndOnAgree)
+// sums run in another order, so round-off apart. The updated form, and the
+// total form with hourglass control (its sums A_i without reverse
+// communication as well).
+namespace {
+
+void expect_newton_off_and_on_agree(const std::string &pair_options)
 {
     const double radius = 3.026e-3, dp = ring_spacing(61, radius);
     State result[2];
     for (int off = 0; off < 2; off++) {
         Lammps lmp;
-        auto scene = three_disks();
+        auto scene = three_disks(pair_options);
         scene.insert(scene.begin(), off ? "newton off" : "newton on");
         for (auto &command : scene)
             if (command.find("mol disk 3") != std::string::npos)
@@ -200,5 +205,17 @@ TEST(Newton, OffAndOnAgree)
     }
     const double diff = relative_difference(result[0], result[1]);
     EXPECT_LT(diff, 1e-12);
-    ::testing::Test::RecordProperty("newton_off_vs_on_relative_difference", as_text(diff));
+    ::testing::Test::RecordProperty("newton_off_vs_on_relative_difference_" +
+                                        std::to_string(pair_options.size()),
+                                    as_text(diff));
+}
+
+} // namespace
+
+TEST(Newton, OffAndOnAgree)
+{
+    for (const std::string options : {"", "lagrangian total hourglass 5"}) {
+        SCOPED_TRACE(options);
+        expect_newton_off_and_on_agree(options);
+    }
 }

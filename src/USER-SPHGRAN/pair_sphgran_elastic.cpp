@@ -165,9 +165,21 @@ inline double artificial_stress_factor(double w, double inv_w_spacing, double ex
 }
 // what the pair style's communications carry: pass 1's sums (reverse),
 // pass 2's inputs (forward), the drift's velocities (forward) and its XSPH
-// sums (reverse), and the reference fit (forward)
-enum { STAGE_GRADIENTS, STAGE_STRESS, STAGE_DRIFT_VELOCITY, STAGE_XSPH, STAGE_REFERENCE };
-constexpr int NFLAGS = 8;    // switches in restart files
+// sums (reverse), the reference fit (forward), and with hourglass control
+// the deformation gradients (forward) and the sums A_i (reverse)
+enum {
+  STAGE_GRADIENTS,
+  STAGE_STRESS,
+  STAGE_DRIFT_VELOCITY,
+  STAGE_XSPH,
+  STAGE_REFERENCE,
+  STAGE_DEFORMATION,
+  STAGE_HOURGLASS
+};
+// the per-atom record of hourglass control: F (row by row), A_i, B0^-1
+enum { HG_F = 0, HG_A = 4, HG_INVERSE_CORRECTION = 8, NHOURGLASS = 12 };
+constexpr int NFLAGS = 8;     // switches in restart files
+constexpr int NVALUES = 6;    // and numbers
 
 const char *const material_keys[] = {"rho0", "c", "S", "Gamma", "G", "E"};
 constexpr int NMATERIAL = 6;
@@ -184,9 +196,9 @@ double *material_field(Material &m, int index)
 PairSPHGranElastic::PairSPHGranElastic(LAMMPS *lmp) :
     Pair(lmp), xsph_correction(nullptr), max_signal_speed(0.0), smoothing_length(nullptr),
     spacing(nullptr), nmax(0), gradient_sums(nullptr), gradient_stride(NGRADIENT),
-    stress_terms(nullptr), particles(nullptr), fix_reference(nullptr), reference_pairs(-1),
-    reference_natoms(0), comm_stage(STAGE_GRADIENTS), state_dt(0.0), colour_flag(0),
-    colour(nullptr), ntypes_plus_one(0)
+    stress_terms(nullptr), hourglass_terms(nullptr), particles(nullptr), fix_reference(nullptr),
+    reference_pairs(-1), reference_natoms(0), comm_stage(STAGE_GRADIENTS), state_dt(0.0),
+    colour_flag(0), colour(nullptr), ntypes_plus_one(0)
 {
   restartinfo = 1;
   single_enable = 0;
@@ -216,6 +228,7 @@ void PairSPHGranElastic::set_default_settings()
   artificial_stress_work_flag = 1;
   total_lagrangian_flag = 0;
   quadratic_gradient_flag = 0;
+  hourglass_alpha = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -225,6 +238,7 @@ PairSPHGranElastic::~PairSPHGranElastic()
   memory->destroy(xsph_correction);
   memory->destroy(gradient_sums);
   memory->destroy(stress_terms);
+  memory->destroy(hourglass_terms);
   memory->sfree(particles);
   memory->sfree(colour);
   if (fix_reference && modify->nfix) modify->delete_fix(reference_fix_id);
@@ -332,14 +346,26 @@ void PairSPHGranElastic::settings(int narg, char **arg)
         error->all(FLERR, "Pair style sphgran/elastic: lagrangian must be 'updated' or 'total'");
       total_lagrangian_flag = strcmp(arg[iarg + 1], "total") == 0;
       iarg += 2;
+    } else if (key == "hourglass") {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "Pair style sphgran/elastic: hourglass needs its alpha (0 is off)");
+      hourglass_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (hourglass_alpha < 0.0)
+        error->all(FLERR, "Pair style sphgran/elastic: hourglass alpha must be >= 0 (0 is off)");
+      iarg += 2;
     } else {
       error->all(FLERR,
                  "Unknown pair style sphgran/elastic keyword: {} (expected viscosity, "
-                 "artificial_stress, xsph, gradient, momentum, artificial_stress_work or "
-                 "lagrangian)",
+                 "artificial_stress, xsph, gradient, momentum, artificial_stress_work, "
+                 "lagrangian or hourglass)",
                  key);
     }
   }
+  if (hourglass_alpha > 0.0 && !total_lagrangian_flag)
+    error->all(FLERR,
+               "Pair style sphgran/elastic: hourglass compares each pair's length with what "
+               "the deformation gradient F predicts, and only the total form has F: it needs "
+               "'lagrangian total'");
   if (quadratic_gradient_flag && !total_lagrangian_flag)
     error->all(FLERR,
                "Pair style sphgran/elastic: gradient quadratic fits the reference "
@@ -807,6 +833,7 @@ void PairSPHGranElastic::grow_scratch()
   nmax = atom->nmax;
   memory->destroy(gradient_sums);
   memory->destroy(stress_terms);
+  memory->destroy(hourglass_terms);
   memory->destroy(xsph_correction);
   memory->sfree(particles);
   particles = (Particle *) memory->smalloc(sizeof(Particle) * nmax, "sphgran/elastic:particles");
@@ -814,6 +841,7 @@ void PairSPHGranElastic::grow_scratch()
   colour = (Colour *) memory->smalloc(sizeof(Colour) * nmax, "sphgran/elastic:colour");
   memory->create(gradient_sums, nmax * NGRADIENT, "sphgran/elastic:gradient_sums");
   memory->create(stress_terms, nmax * NSTRESS, "sphgran/elastic:stress_terms");
+  memory->create(hourglass_terms, nmax * NHOURGLASS, "sphgran/elastic:hourglass_terms");
   memory->create(xsph_correction, nmax, 2, "sphgran/elastic:xsph_correction");
 }
 
@@ -842,6 +870,16 @@ void PairSPHGranElastic::compute(int eflag, int vflag)
     comm->reverse_comm(this);
   }
   update_particles();
+  if (hourglass_alpha > 0.0) {
+    comm_stage = STAGE_DEFORMATION;
+    comm->forward_comm(this);
+    compute_hourglass();
+    if (force->newton_pair) {
+      comm_stage = STAGE_HOURGLASS;
+      comm->reverse_comm(this);
+    }
+    add_hourglass_stress();
+  }
   comm_stage = STAGE_STRESS;
   comm->forward_comm(this);
   compute_forces(eflag, vflag);
@@ -906,6 +944,8 @@ void PairSPHGranElastic::compute_gradients()
     pair_dw_over_r.resize(pair_j.size());
     pair_stress_factor.resize(pair_j.size());
   }
+  if (hourglass_alpha > 0.0 && pair_hourglass.size() < pair_j.size())
+    pair_hourglass.resize(pair_j.size());
   if (QUADRATIC && (bigint) pair_fit_weights.size() < 4 * (bigint) pair_j.size())
     pair_fit_weights.resize(4 * pair_j.size());
   first_pair.resize(inum + 1);
@@ -1269,6 +1309,14 @@ void PairSPHGranElastic::update_particles()
     state.state(rho[i], esph[i], pressure, sound2);
     const Tensor2 sigma =
         total_stress(pressure, deviatoric(0, 0), deviatoric(1, 1), deviatoric(0, 1));
+    if (hourglass_alpha > 0.0) {
+      double *hi = hourglass_terms + NHOURGLASS * i;
+      for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2; b++) {
+          hi[HG_F + 2 * a + b] = deformation_gradient(a, b);
+          hi[HG_INVERSE_CORRECTION + 2 * a + b] = inverse_correction(a, b);
+        }
+    }
     // the stress term of the momentum equation, column by column
     Tensor2 stress_term;
     if (total_lagrangian_flag)
@@ -1304,7 +1352,91 @@ void PairSPHGranElastic::update_particles()
     ti[DENSITY] = rho[i];
     fastest_squared = std::max(fastest_squared, signal_speed_squared(sound2, mat.G, rho[i]));
   }
+  if (hourglass_alpha > 0.0) fastest_squared *= hourglass_signal_factor_squared(hourglass_alpha);
   max_signal_speed = sqrt(fastest_squared);
+}
+
+/* ----------------------------------------------------------------------
+   hourglass control (lagrangian total; sphgran_elastic.h): per pair of
+   pass 1, delta_ij and delta_ji from F_i, F_j (ghosts' forwarded) and the
+   current length; A_i and A_j summed (ghosts' returned to their owners),
+   the central part k_ij (delta_ij + delta_ji) kept for pass 2, the energy
+   tallied
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::compute_hourglass()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  double **reference = fix_reference->astore;
+  for (int i = 0; i < nall; i++)
+    for (int c = 0; c < 4; c++) hourglass_terms[NHOURGLASS * i + HG_A + c] = 0.0;
+  const int inum = list->inum;
+  const int *ilist = list->ilist;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const Particle &pi = particles[i];
+    double *hi = hourglass_terms + NHOURGLASS * i;
+    const Tensor2 deformation_i =
+        Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hi + HG_F);
+    const double shear_i = materials[pi.type].G, volume_i = reference[i][REF_VOLUME];
+    for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
+      const int j = pair_j[p];
+      const Particle &pj = particles[j];
+      double *hj = hourglass_terms + NHOURGLASS * j;
+      const Tensor2 deformation_j =
+          Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hj + HG_F);
+      // X_j - X_i, and the current length
+      const double dX = reference[j][REF_X] - reference[i][REF_X];
+      const double dY = reference[j][REF_Y] - reference[i][REF_Y];
+      const double length = std::hypot(pj.x - pi.x, pj.y - pi.y);
+      const double stiffness = hourglass_pair_stiffness(
+          hourglass_alpha, 0.5 * (shear_i + materials[pj.type].G), volume_i,
+          reference[j][REF_VOLUME], pair_w[p], dX * dX + dY * dY);
+      Eigen::Vector2d predicted_i, predicted_j;
+      const double delta_i = hourglass_discrepancy(deformation_i, dX, dY, length, predicted_i);
+      const double delta_j = hourglass_discrepancy(deformation_j, -dX, -dY, length, predicted_j);
+      pair_hourglass[p] = stiffness * (delta_i + delta_j);
+      // j's term is y_ji (x) X_ji / |y_ji|, X_ji = -(X_j - X_i)
+      const double weight_i = stiffness * delta_i, weight_j = -stiffness * delta_j;
+      hi[HG_A + 0] += weight_i * predicted_i(0) * dX;
+      hi[HG_A + 1] += weight_i * predicted_i(0) * dY;
+      hi[HG_A + 2] += weight_i * predicted_i(1) * dX;
+      hi[HG_A + 3] += weight_i * predicted_i(1) * dY;
+      if (newton_pair || j < nlocal) {
+        hj[HG_A + 0] += weight_j * predicted_j(0) * dX;
+        hj[HG_A + 1] += weight_j * predicted_j(0) * dY;
+        hj[HG_A + 2] += weight_j * predicted_j(1) * dX;
+        hj[HG_A + 3] += weight_j * predicted_j(1) * dY;
+      }
+      if (eflag_either)
+        ev_tally(i, j, nlocal, newton_pair,
+                 0.5 * stiffness * (delta_i * delta_i + delta_j * delta_j), 0.0, 0.0, 0.0, 0.0,
+                 0.0);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   hourglass control's term through F: dE/dF_i = -A_i, a first Piola stress
+   -A_i / V0_i, added to the momentum term P_i B0_i^-1 of update_particles
+------------------------------------------------------------------------- */
+
+void PairSPHGranElastic::add_hourglass_stress()
+{
+  double **reference = fix_reference->astore;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double *hi = hourglass_terms + NHOURGLASS * i;
+    const Tensor2 sums = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hi + HG_A);
+    const Tensor2 inverse_correction =
+        Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hi + HG_INVERSE_CORRECTION);
+    const Tensor2 term = sums * inverse_correction * (-1.0 / reference[i][REF_VOLUME]);
+    double *ti = stress_terms + NSTRESS * i;
+    ti[P_XX] += term(0, 0);
+    ti[P_YX] += term(1, 0);
+    ti[P_XY] += term(0, 1);
+    ti[P_YY] += term(1, 1);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1364,6 +1496,7 @@ template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void PairSPHGranElastic::c
   const int newton_pair = force->newton_pair;
   const bool book_artificial_work = artificial_stress_work_flag;
   double **reference = TOTAL ? fix_reference->astore : nullptr;
+  const bool hourglass = hourglass_alpha > 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist;
@@ -1392,6 +1525,7 @@ template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void PairSPHGranElastic::c
     const int *j_i = pair_j.data() + first_pair[ii];
     const double *fn_i = pair_stress_factor.data() + first_pair[ii];
     const double *dw_i = pair_dw_over_r.data() + first_pair[ii];
+    const double *hourglass_i = hourglass ? pair_hourglass.data() + first_pair[ii] : nullptr;
     const int n = first_pair[ii + 1] - first_pair[ii];
 
     if (viscosity_flag) {
@@ -1439,7 +1573,10 @@ template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void PairSPHGranElastic::c
         const double masses = mi * mj;
         const double2 viscous = (-masses * viscosity) * g;
         const double2 artificial = (masses * fn) * art_g;
-        const double2 force = (vol_i * vol_j) * p_g + viscous + artificial;
+        double2 force = (vol_i * vol_j) * p_g + viscous + artificial;
+        // hourglass control's central part, -k_ij (delta_ij + delta_ji) (x_i - x_j) / r
+        if (TOTAL && hourglass)
+          force -= (hourglass_i[p] / std::sqrt(d[0] * d[0] + d[1] * d[1])) * d;
         const double2 booked = book_artificial_work ? viscous + artificial : viscous;
         const double booked_work = dv[0] * booked[0] + dv[1] * booked[1];
         force_i += force;
@@ -1538,6 +1675,10 @@ PairSPHGranElastic::CommRecord PairSPHGranElastic::comm_record() const
     case STAGE_REFERENCE:
       return {fix_reference->astore ? &fix_reference->astore[0][0] : nullptr, NREFERENCE,
               NREFERENCE};
+    case STAGE_DEFORMATION:
+      return {hourglass_terms + HG_F, NHOURGLASS, 4};
+    case STAGE_HOURGLASS:
+      return {hourglass_terms + HG_A, NHOURGLASS, 4};
     default:
       return {xsph_correction ? &xsph_correction[0][0] : nullptr, 2, 2};
   }
@@ -1627,22 +1768,23 @@ void PairSPHGranElastic::write_restart_settings(FILE *fp)
       viscosity_flag,          artificial_stress_flag,  xsph_flag,
       corrected_gradient_flag, corrected_momentum_flag, artificial_stress_work_flag,
       total_lagrangian_flag,   quadratic_gradient_flag};
-  const double values[5] = {viscosity_alpha, viscosity_beta, artificial_stress_epsilon,
-                            artificial_stress_exponent, xsph_epsilon};
+  const double values[NVALUES] = {
+      viscosity_alpha, viscosity_beta, artificial_stress_epsilon, artificial_stress_exponent,
+      xsph_epsilon,    hourglass_alpha};
   fwrite(flags, sizeof(int), NFLAGS, fp);
-  fwrite(values, sizeof(double), 5, fp);
+  fwrite(values, sizeof(double), NVALUES, fp);
 }
 
 void PairSPHGranElastic::read_restart_settings(FILE *fp)
 {
   int flags[NFLAGS];
-  double values[5];
+  double values[NVALUES];
   if (comm->me == 0) {
     utils::sfread(FLERR, flags, sizeof(int), NFLAGS, fp, nullptr, error);
-    utils::sfread(FLERR, values, sizeof(double), 5, fp, nullptr, error);
+    utils::sfread(FLERR, values, sizeof(double), NVALUES, fp, nullptr, error);
   }
   MPI_Bcast(flags, NFLAGS, MPI_INT, 0, world);
-  MPI_Bcast(values, 5, MPI_DOUBLE, 0, world);
+  MPI_Bcast(values, NVALUES, MPI_DOUBLE, 0, world);
   viscosity_flag = flags[0];
   artificial_stress_flag = flags[1];
   xsph_flag = flags[2];
@@ -1656,6 +1798,7 @@ void PairSPHGranElastic::read_restart_settings(FILE *fp)
   artificial_stress_epsilon = values[2];
   artificial_stress_exponent = values[3];
   xsph_epsilon = values[4];
+  hourglass_alpha = values[5];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1671,7 +1814,9 @@ void *PairSPHGranElastic::extract(const char *name, int &dim)
 double PairSPHGranElastic::memory_usage()
 {
   return (double) nmax *
-      ((NGRADIENT + NSTRESS + 2) * sizeof(double) + sizeof(Particle) + sizeof(Colour)) +
+      ((NGRADIENT + NSTRESS + NHOURGLASS + 2) * sizeof(double) + sizeof(Particle) +
+       sizeof(Colour)) +
       (double) pair_j.capacity() * (sizeof(int) + 2 * sizeof(double)) +
+      (double) pair_hourglass.capacity() * sizeof(double) +
       (double) first_pair.capacity() * sizeof(int);
 }

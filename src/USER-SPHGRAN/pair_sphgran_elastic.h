@@ -125,6 +125,8 @@ class PairSPHGranElastic : public Pair {
   double viscosity_alpha, viscosity_beta;
   double artificial_stress_epsilon, artificial_stress_exponent;
   double xsph_epsilon;
+  // lagrangian total: hourglass control's alpha (0: off; sphgran_elastic.h)
+  double hourglass_alpha;
 
   // per type: material and EOS; per type pair: kernel, spacing, 1 / W(dp, h)
   std::vector<SPHGRAN::Material> materials;
@@ -135,9 +137,10 @@ class PairSPHGranElastic : public Pair {
 
   // per-atom scratch, grown with atom->nmax
   int nmax;
-  double *gradient_sums;    // pass 1, gradient_stride per atom, reverse-communicated
-  int gradient_stride;      // the records' length: the total form's are longer
-  double *stress_terms;     // pass 2 inputs, NSTRESS per atom, forward-communicated
+  double *gradient_sums;      // pass 1, gradient_stride per atom, reverse-communicated
+  int gradient_stride;        // the records' length: the total form's are longer
+  double *stress_terms;       // pass 2 inputs, NSTRESS per atom, forward-communicated
+  double *hourglass_terms;    // hourglass control: F, A_i, B0^-1 per atom
   Particle *particles;
   // the pairs of the same disk within the kernel support, found in pass 1
   // and walked again in pass 2, so that pass 2 evaluates no kernels
@@ -145,6 +148,7 @@ class PairSPHGranElastic : public Pair {
   std::vector<double> pair_w, pair_dw_over_r;
   std::vector<double> pair_stress_factor;    // f_ij^n of Eq. 17, with the artificial stress
   std::vector<double> pair_fit_weights;      // gradient quadratic: c_ij and -c_ji per pair
+  std::vector<double> pair_hourglass;        // hourglass: k_ij (delta_ij + delta_ji) per pair
   std::vector<int> first_pair;               // per ilist entry, and one past the end
   // one particle's pairs, staged column by column so that the kernel and the
   // XSPH weights (pass 1) and the artificial viscosity (pass 2) are computed
@@ -186,6 +190,8 @@ class PairSPHGranElastic : public Pair {
   template <bool ARTIFICIAL_CORRECTION, bool TOTAL, bool QUADRATIC> void compute_gradients();
   void compute_colour();
   void update_particles();
+  void compute_hourglass();
+  void add_hourglass_stress();
   void compute_forces(int, int);
   template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void compute_pair_forces();
   void set_reference_density();

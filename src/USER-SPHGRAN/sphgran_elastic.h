@@ -199,6 +199,56 @@ inline void quadratic_gradient_weight(const double *rows, double dx, double dy, 
   cy = sy * w_over_h;
 }
 
+// Hourglass control of the total form (a reading beyond the paper, option
+// hourglass of pair_style sphgran/elastic). A collocated gradient sees a
+// displacement only through its differences over the kernel, with odd
+// weights, so a displacement that alternates from row to row of a regular
+// lattice reads no strain at all, and the rings of a disk have nearly such
+// modes: they cost no elastic energy, so a loaded disk's stress alternates
+// from particle to particle (the Brazilian disk's centre) and its energy
+// depends on how its lattice sits under the load. The energy
+//   E = sum_i sum_j k_ij delta_ij^2 / 2  (ordered pairs of one disk),
+//   delta_ij = |x_j - x_i| - |F_i (X_j - X_i)|,
+// the part of a pair's length that i's deformation gradient does not
+// predict, is zero for every homogeneous deformation (patch tests are
+// untouched) and unchanged by rotations and translations (both momenta
+// exact); k_ij = alpha G V0_i V0_j W0_ij / r0_ij^2 is the pair stiffness of
+// Ganzenmueller's hourglass control (2015), whose central force is the
+// r-derivative of E alone. Here the force is all of -grad E: the central part
+// k_ij (delta_ij + delta_ji) along the pair, and through F_i the term
+// dE/dF_i = -A_i, A_i = sum_j k_ij delta_ij y_ij (x) (X_j - X_i) / |y_ij|,
+// y_ij = F_i (X_j - X_i), which enters the momentum equation like a first
+// Piola stress -A_i / V0_i.
+inline double hourglass_pair_stiffness(double alpha, double shear_modulus, double volume_i,
+                                       double volume_j, double reference_kernel,
+                                       double reference_distance_squared)
+{
+  return alpha * shear_modulus * volume_i * volume_j * reference_kernel /
+      reference_distance_squared;
+}
+
+// delta_ij for the reference separation (dX_x, dX_y) = X_j - X_i and the
+// current length; predicted: the unit vector of y_ij = F_i (X_j - X_i)
+inline double hourglass_discrepancy(const Tensor2 &deformation_gradient, double dX_x, double dX_y,
+                                    double length, Eigen::Vector2d &predicted)
+{
+  const Eigen::Vector2d y = deformation_gradient * Eigen::Vector2d(dX_x, dX_y);
+  const double predicted_length = y.norm();
+  predicted = predicted_length > 0.0 ? Eigen::Vector2d(y / predicted_length)
+                                     : Eigen::Vector2d::Zero();
+  return length - predicted_length;
+}
+
+// The highest frequency of a disk's linearised operator with hourglass
+// control over that without, squared, bounded from above: the largest
+// eigenvalues of the 61- and 127-particle disks' stiffness (h = 1.5 dp,
+// tools/brazilian_static_model.py) rise by at most 1.041, 1.086, 1.269 and
+// 2.268 times at alpha 1, 2, 5 and 10; this gives 1.05, 1.12, 1.45 and 2.4
+inline double hourglass_signal_factor_squared(double alpha)
+{
+  return 1.0 + 0.04 * alpha + 0.01 * alpha * alpha;
+}
+
 // sigma : L, the stress power per unit volume, of sigma = s - p I (Eq. 4)
 inline double stress_power(double pressure, const Tensor2 &deviatoric_stress,
                            const Tensor2 &velocity_gradient)
