@@ -1380,40 +1380,50 @@ void PairSPHGranElastic::compute_hourglass()
     const Tensor2 deformation_i =
         Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hi + HG_F);
     const double shear_i = materials[pi.type].G, volume_i = reference[i][REF_VOLUME];
+    const double kxi = reference[i][REF_X], kyi = reference[i][REF_Y];
+    Tensor2 sums_i = Tensor2::Zero();
     for (int p = first_pair[ii]; p < first_pair[ii + 1]; p++) {
       const int j = pair_j[p];
       const Particle &pj = particles[j];
       double *hj = hourglass_terms + NHOURGLASS * j;
       const Tensor2 deformation_j =
           Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hj + HG_F);
-      // X_j - X_i, and the current length
-      const double dX = reference[j][REF_X] - reference[i][REF_X];
-      const double dY = reference[j][REF_Y] - reference[i][REF_Y];
-      const double length = std::hypot(pj.x - pi.x, pj.y - pi.y);
+      // X_j - X_i, its length, and the current squared length
+      const double dX = reference[j][REF_X] - kxi, dY = reference[j][REF_Y] - kyi;
+      const double reference_squared = dX * dX + dY * dY;
+      const double inverse_reference = 1.0 / std::sqrt(reference_squared);
+      const double dx = pj.x - pi.x, dy = pj.y - pi.y;
       const double stiffness = hourglass_pair_stiffness(
           hourglass_alpha, 0.5 * (shear_i + materials[pj.type].G), volume_i,
-          reference[j][REF_VOLUME], pair_w[p], dX * dX + dY * dY);
+          reference[j][REF_VOLUME], pair_w[p], reference_squared);
+      // y_ji (x) X_ji = (F_j (X_j - X_i)) (x) (X_j - X_i): both sides take +X_ij
       Eigen::Vector2d predicted_i, predicted_j;
-      const double delta_i = hourglass_discrepancy(deformation_i, dX, dY, length, predicted_i);
-      const double delta_j = hourglass_discrepancy(deformation_j, -dX, -dY, length, predicted_j);
-      pair_hourglass[p] = stiffness * (delta_i + delta_j);
-      // j's term is y_ji (x) X_ji / |y_ji|, X_ji = -(X_j - X_i)
-      const double weight_i = stiffness * delta_i, weight_j = -stiffness * delta_j;
-      hi[HG_A + 0] += weight_i * predicted_i(0) * dX;
-      hi[HG_A + 1] += weight_i * predicted_i(0) * dY;
-      hi[HG_A + 2] += weight_i * predicted_i(1) * dX;
-      hi[HG_A + 3] += weight_i * predicted_i(1) * dY;
+      const double length_squared = dx * dx + dy * dy;
+      const double delta_i = hourglass_discrepancy(deformation_i, dX, dY, length_squared,
+                                                   inverse_reference, predicted_i);
+      const double delta_j = hourglass_discrepancy(deformation_j, dX, dY, length_squared,
+                                                   inverse_reference, predicted_j);
+      const double scale = stiffness * inverse_reference;
+      // pass 2's central force per unit separation
+      pair_hourglass[p] = scale * (delta_i + delta_j);
+      const Eigen::Vector2d separation(dX, dY);
+      sums_i += (scale * delta_i) * predicted_i * separation.transpose();
       if (newton_pair || j < nlocal) {
-        hj[HG_A + 0] += weight_j * predicted_j(0) * dX;
-        hj[HG_A + 1] += weight_j * predicted_j(0) * dY;
-        hj[HG_A + 2] += weight_j * predicted_j(1) * dX;
-        hj[HG_A + 3] += weight_j * predicted_j(1) * dY;
+        const Tensor2 term = (scale * delta_j) * predicted_j * separation.transpose();
+        hj[HG_A + 0] += term(0, 0);
+        hj[HG_A + 1] += term(0, 1);
+        hj[HG_A + 2] += term(1, 0);
+        hj[HG_A + 3] += term(1, 1);
       }
       if (eflag_either)
         ev_tally(i, j, nlocal, newton_pair,
                  0.5 * stiffness * (delta_i * delta_i + delta_j * delta_j), 0.0, 0.0, 0.0, 0.0,
                  0.0);
     }
+    hi[HG_A + 0] += sums_i(0, 0);
+    hi[HG_A + 1] += sums_i(0, 1);
+    hi[HG_A + 2] += sums_i(1, 0);
+    hi[HG_A + 3] += sums_i(1, 1);
   }
 }
 
@@ -1575,8 +1585,7 @@ template <bool CORRECTED, bool TOTAL, bool QUADRATIC> void PairSPHGranElastic::c
         const double2 artificial = (masses * fn) * art_g;
         double2 force = (vol_i * vol_j) * p_g + viscous + artificial;
         // hourglass control's central part, -k_ij (delta_ij + delta_ji) (x_i - x_j) / r
-        if (TOTAL && hourglass)
-          force -= (hourglass_i[p] / std::sqrt(d[0] * d[0] + d[1] * d[1])) * d;
+        if (TOTAL && hourglass) force -= hourglass_i[p] * d;
         const double2 booked = book_artificial_work ? viscous + artificial : viscous;
         const double booked_work = dv[0] * booked[0] + dv[1] * booked[1];
         force_i += force;

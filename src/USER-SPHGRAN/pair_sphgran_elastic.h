@@ -148,7 +148,7 @@ class PairSPHGranElastic : public Pair {
   std::vector<double> pair_w, pair_dw_over_r;
   std::vector<double> pair_stress_factor;    // f_ij^n of Eq. 17, with the artificial stress
   std::vector<double> pair_fit_weights;      // gradient quadratic: c_ij and -c_ji per pair
-  std::vector<double> pair_hourglass;        // hourglass: k_ij (delta_ij + delta_ji) per pair
+  std::vector<double> pair_hourglass;        // hourglass: k_ij (delta_ij + delta_ji) / r0_ij
   std::vector<int> first_pair;               // per ilist entry, and one past the end
   // one particle's pairs, staged column by column so that the kernel and the
   // XSPH weights (pass 1) and the artificial viscosity (pass 2) are computed

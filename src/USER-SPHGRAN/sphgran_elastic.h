@@ -208,17 +208,18 @@ inline void quadratic_gradient_weight(const double *rows, double dx, double dy, 
 // from particle to particle (the Brazilian disk's centre) and its energy
 // depends on how its lattice sits under the load. The energy
 //   E = sum_i sum_j k_ij delta_ij^2 / 2  (ordered pairs of one disk),
-//   delta_ij = |x_j - x_i| - |F_i (X_j - X_i)|,
+//   delta_ij = (|x_j - x_i|^2 - |F_i (X_j - X_i)|^2) / (2 |X_j - X_i|),
 // the part of a pair's length that i's deformation gradient does not
-// predict, is zero for every homogeneous deformation (patch tests are
-// untouched) and unchanged by rotations and translations (both momenta
-// exact); k_ij = alpha G V0_i V0_j W0_ij / r0_ij^2 is the pair stiffness of
-// Ganzenmueller's hourglass control (2015), whose central force is the
-// r-derivative of E alone. Here the force is all of -grad E: the central part
-// k_ij (delta_ij + delta_ji) along the pair, and through F_i the term
-// dE/dF_i = -A_i, A_i = sum_j k_ij delta_ij y_ij (x) (X_j - X_i) / |y_ij|,
-// y_ij = F_i (X_j - X_i), which enters the momentum equation like a first
-// Piola stress -A_i / V0_i.
+// predict (to first order in the strain; a polynomial in the positions, so
+// smooth everywhere), is zero for every homogeneous deformation (patch
+// tests are untouched) and unchanged by rotations and translations (both
+// momenta exact); k_ij = alpha G V0_i V0_j W0_ij / r0_ij^2 is the pair
+// stiffness of Ganzenmueller's hourglass control (2015), whose central
+// force is the r-derivative of E alone. Here the force is all of -grad E:
+// the central part k_ij (delta_ij + delta_ji) (x_j - x_i) / r0_ij and,
+// through F_i, dE/dF_i = -A_i with A_i = sum_j k_ij delta_ij y_ij (x)
+// (X_j - X_i) / r0_ij, y_ij = F_i (X_j - X_i), which enters the momentum
+// equation like a first Piola stress -A_i / V0_i.
 inline double hourglass_pair_stiffness(double alpha, double shear_modulus, double volume_i,
                                        double volume_j, double reference_kernel,
                                        double reference_distance_squared)
@@ -227,16 +228,14 @@ inline double hourglass_pair_stiffness(double alpha, double shear_modulus, doubl
       reference_distance_squared;
 }
 
-// delta_ij for the reference separation (dX_x, dX_y) = X_j - X_i and the
-// current length; predicted: the unit vector of y_ij = F_i (X_j - X_i)
-inline double hourglass_discrepancy(const Tensor2 &deformation_gradient, double dX_x, double dX_y,
-                                    double length, Eigen::Vector2d &predicted)
+// delta_ij for the reference separation (dX_x, dX_y) = X_j - X_i, the
+// current squared length and 1 / |X_j - X_i|; predicted: y_ij = F_i (X_j - X_i)
+inline double hourglass_discrepancy(const Tensor2 &deformation_gradient, double dX_x,
+                                    double dX_y, double length_squared,
+                                    double inverse_reference_length, Eigen::Vector2d &predicted)
 {
-  const Eigen::Vector2d y = deformation_gradient * Eigen::Vector2d(dX_x, dX_y);
-  const double predicted_length = y.norm();
-  predicted = predicted_length > 0.0 ? Eigen::Vector2d(y / predicted_length)
-                                     : Eigen::Vector2d::Zero();
-  return length - predicted_length;
+  predicted = deformation_gradient * Eigen::Vector2d(dX_x, dX_y);
+  return 0.5 * (length_squared - predicted.squaredNorm()) * inverse_reference_length;
 }
 
 // The highest frequency of a disk's linearised operator with hourglass
