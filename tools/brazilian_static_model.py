@@ -31,7 +31,8 @@ Variants (each a candidate cure):
                       particles does not explain, delta_i = e_ij . (u_j - u_i -
                       (grad u)_i X_ij); --hourglass-order 0: Ganzenmueller's
                       central force (delta_i + delta_j) / 2 along e_ij, 1: the
-                      energy sum_i sum_j (...) delta_i^2 / 2, 2: the energy with
+                      energy sum_i sum_j (...) delta_i^2 / 2 (linearised, the pair
+                      style's option hourglass ALPHA with lagrangian total), 2: the energy with
                       delta from the quadratic fit's prediction of u_j - u_i
   --spread DEGREES    the load spread over the rim particles within DEGREES of
                       each pole (weights cos^2), against the closed form of

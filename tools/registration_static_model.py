@@ -34,13 +34,15 @@ Load paths (--law):
 
 Usage: registration_static_model.py [--particles 37 61 127] [--law outline]
                                     [--squeeze 0.1] [--turns 12] [--degree 3]
+                                    [--span 60] [--hourglass 5]
 """
 import argparse
 import math
 
 import numpy as np
 
-from brazilian_static_model import RADIUS, RHO0, SHEAR, SOUND, corrected_weights, elastic_operator, kernel, ring_disk
+from brazilian_static_model import (RADIUS, RHO0, SHEAR, SOUND, corrected_weights, elastic_operator,
+                                    hourglass_stiffness, kernel, ring_disk)
 
 
 def catmull_rom_weights(t):
@@ -151,8 +153,14 @@ def main(argv=None):
     parser.add_argument("--squeeze", type=float, default=0.1, help="each wall's approach, in d0")
     parser.add_argument("--turns", type=int, default=12, help="orientations across one rim spacing")
     parser.add_argument("--degree", type=int, choices=[3, 5, 7], default=3, help="the B-spline's (--law bspline)")
+    parser.add_argument("--span", type=float, default=0.0,
+                        help="the turns' range in degrees (default: one rim spacing; 60: the rings' common period)")
+    parser.add_argument("--hourglass", type=float, default=0.0, metavar="ALPHA",
+                        help="the disk with hourglass control's energy (pair_style sphgran/elastic lagrangian total"
+                             " hourglass ALPHA, linearised: brazilian_static_model.py --hourglass-order 1)")
     args = parser.parse_args(argv)
-    print(f"law {args.law}: the walls' torque / (F_n R) over {args.turns} turns of one rim spacing,"
+    span = f"{args.span:g} degrees" if args.span > 0.0 else "one rim spacing"
+    print(f"law {args.law}: the walls' torque / (F_n R) over {args.turns} turns of {span},"
           f" squeeze {args.squeeze} d0 at each wall")
     for n in args.particles:
         rings = round((math.sqrt(9 + 12 * (n - 1)) - 3) / 6)
@@ -164,7 +172,7 @@ def main(argv=None):
         contact_stiffness = youngs / spacing * volumes[0] * w(spacing)
         radius = np.hypot(base[:, 0], base[:, 1])
         rim_radius = radius.max()
-        step = 2 * math.pi / (6 * rings)
+        step = math.radians(args.span) if args.span > 0.0 else 2 * math.pi / (6 * rings)
         ratios = []
         for turn in range(args.turns):
             angle = step * turn / args.turns
@@ -172,7 +180,10 @@ def main(argv=None):
             points = base @ rotation.T
             rim = [i for i in np.argsort(np.arctan2(points[:, 1], points[:, 0]))
                    if abs(np.hypot(*points[i]) - rim_radius) < 0.1 * spacing]
-            _, _, stiffness = elastic_operator(points, volumes, corrected_weights(points, volumes, 1.5 * spacing))
+            weights = corrected_weights(points, volumes, 1.5 * spacing)
+            _, _, stiffness = elastic_operator(points, volumes, weights)
+            if args.hourglass > 0.0:
+                stiffness = stiffness + hourglass_stiffness(points, volumes, weights, 1.5 * spacing, args.hourglass, 1)
             shrink = 0.0
             if args.law == "bspline":
                 shrink = rim_radius - np.hypot(*(bspline_weights(0.0, args.degree) @
