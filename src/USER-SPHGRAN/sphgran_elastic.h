@@ -230,9 +230,9 @@ inline double hourglass_pair_stiffness(double alpha, double shear_modulus, doubl
 
 // delta_ij for the reference separation (dX_x, dX_y) = X_j - X_i, the
 // current squared length and 1 / |X_j - X_i|; predicted: y_ij = F_i (X_j - X_i)
-inline double hourglass_discrepancy(const Tensor2 &deformation_gradient, double dX_x,
-                                    double dX_y, double length_squared,
-                                    double inverse_reference_length, Eigen::Vector2d &predicted)
+inline double hourglass_discrepancy(const Tensor2 &deformation_gradient, double dX_x, double dX_y,
+                                    double length_squared, double inverse_reference_length,
+                                    Eigen::Vector2d &predicted)
 {
   predicted = deformation_gradient * Eigen::Vector2d(dX_x, dX_y);
   return 0.5 * (length_squared - predicted.squaredNorm()) * inverse_reference_length;
