@@ -403,6 +403,22 @@ TEST(Hourglass, HomogeneousDeformationsFeelNone)
                                     as_text(difference / largest));
 }
 
+// The stable step allows for the stiffness: a disk at rest, whose signal
+// speed is c_P alone, gets the step without it over the square root of
+// 1 + 0.04 alpha + 0.01 alpha^2 (alpha 10: sqrt 2.4), to round-off
+TEST(Hourglass, StableStepAllowsForItsStiffness)
+{
+    double stable[2];
+    for (int k = 0; k < 2; k++) {
+        Lammps lmp;
+        lmp.cmds(disk_scene(61, k == 0 ? "lagrangian total hourglass 10" : "lagrangian total"));
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+                  "fix int all sphgran/integrate", "run 0"});
+        stable[k] = lmp.equal("f_int[1]");
+    }
+    EXPECT_NEAR(stable[1] / stable[0], std::sqrt(2.4), 1e-12);
+}
+
 // With hourglass control the total form keeps what it kept without it: a
 // strained, spinning disk its angular momentum to round-off over 10,000
 // steps (1e-8 asserted, as without), and the vibrating disk its kinetic,
