@@ -317,7 +317,7 @@ void randomly_strained_disk(Lammps &lmp, const std::string &options)
 // about each of three particles (centre, first ring, rim) in x and y: the
 // differences' truncation error is (1e-9 / 2e-5)^2 of the force, their
 // round-off 1e-16 pe / 1e-9 m, both below 1e-8 of the largest force
-// (measured 6e-11 of it); and it is a force of an energy that translation and
+// (measured 8e-11 of it); and it is a force of an energy that translation and
 // rotation leave unchanged, so it sums to zero, and so does its moment
 TEST(Hourglass, ForceIsMinusTheGradientOfItsEnergy)
 {

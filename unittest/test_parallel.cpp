@@ -204,7 +204,14 @@ void expect_newton_off_and_on_agree(const std::string &pair_options)
         result[off] = state_of(lmp);
     }
     const double diff = relative_difference(result[0], result[1]);
-    EXPECT_LT(diff, 1e-12);
+    // hourglass control's delta is a difference of two terms as large as
+    // the strain (the pair's displacement and what F predicts of it), so a
+    // change of the sums' order at round-off moves it by round-off times
+    // the strain over delta: on 2 ranks 1.7e-12 (the total form without it
+    // 2.9e-13, the updated form 1e-15; 1 rank: 0 for all), as the 1 against
+    // 2 ranks test above measures 4.5e-11 with it and 3.9e-12 without
+    const bool hourglass = pair_options.find("hourglass") != std::string::npos;
+    EXPECT_LT(diff, hourglass ? 1e-11 : 1e-12);
     ::testing::Test::RecordProperty("newton_off_vs_on_relative_difference_" +
                                         std::to_string(pair_options.size()),
                                     as_text(diff));

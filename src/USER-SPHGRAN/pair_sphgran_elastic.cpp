@@ -177,7 +177,8 @@ enum {
   STAGE_HOURGLASS
 };
 // the per-atom record of hourglass control: F (row by row), A_i, B0^-1
-enum { HG_F = 0, HG_A = 4, HG_INVERSE_CORRECTION = 8, NHOURGLASS = 12 };
+// (F - I from the displacement sums, not F: see compute_hourglass)
+enum { HG_DISPLACEMENT_GRADIENT = 0, HG_A = 4, HG_INVERSE_CORRECTION = 8, NHOURGLASS = 12 };
 constexpr int NFLAGS = 8;     // switches in restart files
 constexpr int NVALUES = 6;    // and numbers
 
@@ -1241,10 +1242,12 @@ void PairSPHGranElastic::update_particles()
     // lagrangian total: the sums were Fdot and F - I (times B0); the density
     // follows from J = det F, rho = m / (J V0)
     Tensor2 deformation_gradient = Tensor2::Identity();
+    Tensor2 displacement_gradient = Tensor2::Zero();
     if (total_lagrangian_flag) {
       Tensor2 displacement_sums;
       displacement_sums << si[DEF_XX], si[DEF_XY], si[DEF_YX], si[DEF_YY];
-      deformation_gradient += displacement_sums * inverse_correction;
+      displacement_gradient = displacement_sums * inverse_correction;
+      deformation_gradient += displacement_gradient;
       const double jacobian = deformation_gradient.determinant();
       if (!(jacobian > 0.0))
         error->one(FLERR,
@@ -1313,7 +1316,7 @@ void PairSPHGranElastic::update_particles()
       double *hi = hourglass_terms + NHOURGLASS * i;
       for (int a = 0; a < 2; a++)
         for (int b = 0; b < 2; b++) {
-          hi[HG_F + 2 * a + b] = deformation_gradient(a, b);
+          hi[HG_DISPLACEMENT_GRADIENT + 2 * a + b] = displacement_gradient(a, b);
           hi[HG_INVERSE_CORRECTION + 2 * a + b] = inverse_correction(a, b);
         }
     }
@@ -1358,8 +1361,8 @@ void PairSPHGranElastic::update_particles()
 
 /* ----------------------------------------------------------------------
    hourglass control (lagrangian total; sphgran_elastic.h): per pair of
-   pass 1, delta_ij and delta_ji from F_i, F_j (ghosts' forwarded) and the
-   current length; A_i and A_j summed (ghosts' returned to their owners),
+   pass 1, delta_ij and delta_ji from F_i - I, F_j - I (ghosts' forwarded)
+   and the pair's displacement; A_i and A_j summed (ghosts' returned to their owners),
    the central part k_ij (delta_ij + delta_ji) kept for pass 2, the energy
    tallied
 ------------------------------------------------------------------------- */
@@ -1377,8 +1380,8 @@ void PairSPHGranElastic::compute_hourglass()
     const int i = ilist[ii];
     const Particle &pi = particles[i];
     double *hi = hourglass_terms + NHOURGLASS * i;
-    const Tensor2 deformation_i =
-        Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hi + HG_F);
+    const Tensor2 displacement_i = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(
+        hi + HG_DISPLACEMENT_GRADIENT);
     const double shear_i = materials[pi.type].G, volume_i = reference[i][REF_VOLUME];
     const double kxi = reference[i][REF_X], kyi = reference[i][REF_Y];
     Tensor2 sums_i = Tensor2::Zero();
@@ -1386,23 +1389,23 @@ void PairSPHGranElastic::compute_hourglass()
       const int j = pair_j[p];
       const Particle &pj = particles[j];
       double *hj = hourglass_terms + NHOURGLASS * j;
-      const Tensor2 deformation_j =
-          Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(hj + HG_F);
-      // X_j - X_i, its length, and the current squared length
+      const Tensor2 displacement_j = Eigen::Map<const Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(
+          hj + HG_DISPLACEMENT_GRADIENT);
+      // X_j - X_i, its length, and u_j - u_i (as pass 1 forms it: the
+      // discrepancy is a difference of small terms, not of squared lengths)
       const double dX = reference[j][REF_X] - kxi, dY = reference[j][REF_Y] - kyi;
       const double reference_squared = dX * dX + dY * dY;
       const double inverse_reference = 1.0 / std::sqrt(reference_squared);
-      const double dx = pj.x - pi.x, dy = pj.y - pi.y;
+      const double du_x = (pj.x - pi.x) - dX, du_y = (pj.y - pi.y) - dY;
       const double stiffness = hourglass_pair_stiffness(
           hourglass_alpha, 0.5 * (shear_i + materials[pj.type].G), volume_i,
           reference[j][REF_VOLUME], pair_w[p], reference_squared);
       // y_ji (x) X_ji = (F_j (X_j - X_i)) (x) (X_j - X_i): both sides take +X_ij
       Eigen::Vector2d predicted_i, predicted_j;
-      const double length_squared = dx * dx + dy * dy;
-      const double delta_i = hourglass_discrepancy(deformation_i, dX, dY, length_squared,
-                                                   inverse_reference, predicted_i);
-      const double delta_j = hourglass_discrepancy(deformation_j, dX, dY, length_squared,
-                                                   inverse_reference, predicted_j);
+      const double delta_i =
+          hourglass_discrepancy(displacement_i, dX, dY, du_x, du_y, inverse_reference, predicted_i);
+      const double delta_j =
+          hourglass_discrepancy(displacement_j, dX, dY, du_x, du_y, inverse_reference, predicted_j);
       const double scale = stiffness * inverse_reference;
       // pass 2's central force per unit separation
       pair_hourglass[p] = scale * (delta_i + delta_j);
@@ -1685,7 +1688,7 @@ PairSPHGranElastic::CommRecord PairSPHGranElastic::comm_record() const
       return {fix_reference->astore ? &fix_reference->astore[0][0] : nullptr, NREFERENCE,
               NREFERENCE};
     case STAGE_DEFORMATION:
-      return {hourglass_terms + HG_F, NHOURGLASS, 4};
+      return {hourglass_terms + HG_DISPLACEMENT_GRADIENT, NHOURGLASS, 4};
     case STAGE_HOURGLASS:
       return {hourglass_terms + HG_A, NHOURGLASS, 4};
     default:

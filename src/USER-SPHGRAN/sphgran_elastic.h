@@ -228,14 +228,21 @@ inline double hourglass_pair_stiffness(double alpha, double shear_modulus, doubl
       reference_distance_squared;
 }
 
-// delta_ij for the reference separation (dX_x, dX_y) = X_j - X_i, the
-// current squared length and 1 / |X_j - X_i|; predicted: y_ij = F_i (X_j - X_i)
-inline double hourglass_discrepancy(const Tensor2 &deformation_gradient, double dX_x, double dX_y,
-                                    double length_squared, double inverse_reference_length,
+// delta_ij for the reference separation X = X_j - X_i, the pair's
+// displacement u = u_j - u_i and G = F_i - I, as
+// (u - G X) . (2 X + u + G X) / (2 |X|), the same as the squared lengths'
+// difference but formed from terms as small as the strain (the squared
+// lengths cancel to the hourglass part, which round-off would swamp);
+// predicted: y_ij = X + G X
+inline double hourglass_discrepancy(const Tensor2 &displacement_gradient, double dX_x, double dX_y,
+                                    double du_x, double du_y, double inverse_reference_length,
                                     Eigen::Vector2d &predicted)
 {
-  predicted = deformation_gradient * Eigen::Vector2d(dX_x, dX_y);
-  return 0.5 * (length_squared - predicted.squaredNorm()) * inverse_reference_length;
+  const Eigen::Vector2d separation(dX_x, dX_y), displacement(du_x, du_y);
+  const Eigen::Vector2d stretch = displacement_gradient * separation;
+  predicted = separation + stretch;
+  return 0.5 * (displacement - stretch).dot(2.0 * separation + displacement + stretch) *
+      inverse_reference_length;
 }
 
 // The highest frequency of a disk's linearised operator with hourglass
