@@ -308,22 +308,13 @@ void randomly_strained_disk(Lammps &lmp, const std::string &options)
               "displace_atoms all random 2e-5 2e-5 0 4711 units box", "run 0"});
 }
 
-} // namespace
-
-// hourglass control (sphgran_elastic.h): its force is minus the gradient of
-// its energy E = sum k_ij delta_ij^2 / 2 (the pair style's potential energy,
-// pe). The force it adds to a randomly strained disk (with it minus without
-// it, at the same positions) against central differences of pe, 1e-9 m
-// about each of three particles (centre, first ring, rim) in x and y: the
-// differences' truncation error is (1e-9 / 2e-5)^2 of the force, their
-// round-off 1e-16 pe / 1e-9 m, both below 1e-8 of the largest force
-// (measured 8e-11 of it); and it is a force of an energy that translation and
-// rotation leave unchanged, so it sums to zero, and so does its moment
-TEST(Hourglass, ForceIsMinusTheGradientOfItsEnergy)
+// hourglass control's force (with it minus without it) against central
+// differences of pe (the test below)
+void expect_force_is_minus_the_energy_gradient(const std::string &options)
 {
     Lammps with, without;
-    randomly_strained_disk(with, "hourglass 5");
-    randomly_strained_disk(without, "");
+    randomly_strained_disk(with, options + " hourglass 5");
+    randomly_strained_disk(without, options);
     const auto x = with.gather(Lammps::X), y = with.gather(Lammps::Y);
     const auto fx5 = with.gather(Lammps::FX), fy5 = with.gather(Lammps::FY);
     const auto fx0 = without.gather(Lammps::FX), fy0 = without.gather(Lammps::FY);
@@ -363,7 +354,27 @@ TEST(Hourglass, ForceIsMinusTheGradientOfItsEnergy)
         with.cmd("group probe delete");
     }
     EXPECT_LT(worst, 1e-8);
-    ::testing::Test::RecordProperty("hourglass_force_against_energy_gradient", as_text(worst));
+    ::testing::Test::RecordProperty("hourglass_force_against_energy_gradient_" + options,
+                                    as_text(worst));
+}
+
+} // namespace
+
+// hourglass control (sphgran_elastic.h): its force is minus the gradient of
+// its energy E = sum k_ij delta_ij^2 / 2 (the pair style's potential energy,
+// pe). The force it adds to a randomly strained disk (with it minus without
+// it, at the same positions) against central differences of pe, 1e-9 m
+// about each of three particles (centre, first ring, rim) in x and y: the
+// differences' truncation error is (1e-9 / 2e-5)^2 of the force, their
+// round-off 1e-16 pe / 1e-9 m, both below 1e-8 of the largest force
+// (measured 8e-11 of it); and it is a force of an energy that translation and
+// rotation leave unchanged, so it sums to zero, and so does its moment
+TEST(Hourglass, ForceIsMinusTheGradientOfItsEnergy)
+{
+    for (const std::string gradient : {"corrected", "quadratic"}) {
+        SCOPED_TRACE(gradient);
+        expect_force_is_minus_the_energy_gradient("gradient " + gradient);
+    }
 }
 
 // A homogeneous deformation (x -> M X: stretch, shear and a turn of 0.3

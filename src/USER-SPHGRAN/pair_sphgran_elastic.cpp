@@ -166,7 +166,7 @@ inline double artificial_stress_factor(double w, double inv_w_spacing, double ex
 // what the pair style's communications carry: pass 1's sums (reverse),
 // pass 2's inputs (forward), the drift's velocities (forward) and its XSPH
 // sums (reverse), the reference fit (forward), and with hourglass control
-// the deformation gradients (forward) and the sums A_i (reverse)
+// F - I (forward) and the sums A_i (reverse)
 enum {
   STAGE_GRADIENTS,
   STAGE_STRESS,
@@ -176,8 +176,8 @@ enum {
   STAGE_DEFORMATION,
   STAGE_HOURGLASS
 };
-// the per-atom record of hourglass control: F (row by row), A_i, B0^-1
-// (F - I from the displacement sums, not F: see compute_hourglass)
+// the per-atom record of hourglass control, row by row: F - I (as the
+// displacement sums give it, to the strain's own precision), A_i, B0^-1
 enum { HG_DISPLACEMENT_GRADIENT = 0, HG_A = 4, HG_INVERSE_CORRECTION = 8, NHOURGLASS = 12 };
 constexpr int NFLAGS = 8;     // switches in restart files
 constexpr int NVALUES = 6;    // and numbers

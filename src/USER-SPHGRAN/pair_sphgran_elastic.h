@@ -140,7 +140,7 @@ class PairSPHGranElastic : public Pair {
   double *gradient_sums;      // pass 1, gradient_stride per atom, reverse-communicated
   int gradient_stride;        // the records' length: the total form's are longer
   double *stress_terms;       // pass 2 inputs, NSTRESS per atom, forward-communicated
-  double *hourglass_terms;    // hourglass control: F, A_i, B0^-1 per atom
+  double *hourglass_terms;    // hourglass control: F - I, A_i, B0^-1 per atom
   Particle *particles;
   // the pairs of the same disk within the kernel support, found in pass 1
   // and walked again in pass 2, so that pass 2 evaluates no kernels
