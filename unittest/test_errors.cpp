@@ -160,7 +160,7 @@ TEST(BadInput, MassesMadeForAnotherDensity)
     auto steel = with(one_disk(), {"fix int all sphgran/integrate"});
     steel[8] += " rho0 7850"; // pair_coeff
     expect_error(steel, "run 0",
-                 "particles of type 1 have volumes m / rho0 = 1.5.* dp\\^2, outside 0.8-1.25 "
+                 "particles of type 1 have volumes m / rho0 = 1.5.* dp\\^2, outside 0.75-1.25 "
                  "dp\\^2 .*tools/make_disk.py --rho0 7850");
     expect_error(with(one_disk(), {"fix int all sphgran/integrate", "set type 1 mass 1e-3"}),
                  "run 0", "volumes m / rho0 = 0.19.* dp\\^2");

@@ -746,7 +746,8 @@ void PairSPHGranElastic::set_reference_density()
 /* ----------------------------------------------------------------------
    a particle's volume m / rho0 is its share of its disk's area, about dp^2
    (0.87 dp^2 on a hexagonal lattice, 1.01-1.05 dp^2 on the rings of
-   tools/make_disk.py); masses made for another density (a lead template
+   tools/make_disk.py, 0.79 dp^2 for the centre particle of its --volumes
+   annulus); masses made for another density (a lead template
    with a steel rho0), or a dp that is not the template's, make every
    colour, volume and packing fraction wrong by their ratio, and the
    boundary detection fails
@@ -754,7 +755,7 @@ void PairSPHGranElastic::set_reference_density()
 
 void PairSPHGranElastic::check_reference_volumes()
 {
-  constexpr double LOWEST = 0.8, HIGHEST = 1.25;
+  constexpr double LOWEST = 0.75, HIGHEST = 1.25;
   // this rank's particle farthest from 1 dp^2 (on a log scale), its ratio and type
   struct {
     double deviation;
