@@ -948,18 +948,21 @@ std::array<double, 3> two_point_stress(double x, double y, double force, double 
     return stress;
 }
 
-CentreErrors brazilian(int particles)
+// The Brazilian scene (examples/brazilian's load) with the disk of the
+// molecule file given; the time-averaged rho, e, s_xx, s_yy per particle
+// are left in fix "state"; returns the two walls' mean forces
+std::array<double, 2> run_brazilian(Lammps &lmp, int particles, const std::string &molecule,
+                                    const std::string &pair_options, const std::string &contact)
 {
-    Lammps lmp;
-    lmp.cmds(disk_scene(particles, "artificial_stress off", 0.006));
+    auto scene = disk_scene(particles, pair_options, 0.006);
+    scene[6]   = "molecule disk " + molecule; // the scene's template line
+    lmp.cmds(scene);
     const int rings = outer_ring(particles);
     const double dp = ring_spacing(particles, RADIUS), alpha = 30.0 / rings * M_PI / 180.0;
     const double top = (RADIUS - dp / 2) * std::cos(alpha) + dp / 2;
     const int steps = 7000, tail = 2800;
-    lmp.cmds({"molecule poles " + source_dir() + "/examples/disks/disk" +
-                  std::to_string(particles) + "-poles.mol",
-              "create_atoms 0 single 0 0 0 mol poles 1", "fix int all sphgran/integrate",
-              "fix contact all sphgran/contact",
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "fix int all sphgran/integrate", "fix contact all sphgran/contact " + contact,
               "variable travel equal 0.05*time*(time<3e-4)+15e-6*(time>=3e-4)",
               "variable top equal " + std::to_string(top) + "-v_travel",
               "variable bottom equal -v_top", "fix walls all sphgran/wall ylo v_bottom yhi v_top",
@@ -969,8 +972,20 @@ CentreErrors brazilian(int particles)
               "fix force all ave/time 1 " + std::to_string(tail) + " " + std::to_string(steps) +
                   " f_walls[3] f_walls[4]",
               "run " + std::to_string(steps)});
-    const double f_bottom = lmp.equal("f_force[1]"), f_top = lmp.equal("f_force[2]");
+    return {lmp.equal("f_force[1]"), lmp.equal("f_force[2]")};
+}
+
+CentreErrors brazilian(int particles)
+{
+    Lammps lmp;
+    const auto forces     = run_brazilian(lmp, particles,
+                                          source_dir() + "/examples/disks/disk" +
+                                              std::to_string(particles) + "-poles.mol",
+                                          "artificial_stress off", "");
+    const double f_bottom = forces[0], f_top = forces[1];
     const double force = 0.5 * (f_bottom + f_top);
+    const double dp    = ring_spacing(particles, RADIUS);
+    const double alpha = 30.0 / outer_ring(particles) * M_PI / 180.0;
 
     auto *fix = lmp.lmp->modify->get_fix_by_id("state");
     const SPHGRAN::MieGrueneisen eos(lead_material());
@@ -991,6 +1006,44 @@ CentreErrors brazilian(int particles)
     }
     MPI_Allreduce(sums, all, 5, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     return {f_top / f_bottom - 1.0, all[0] / all[2] - 1.0, all[1] / all[3] - 1.0};
+}
+
+// the centre particle's sigma_xx, sigma_yy against the closed form at the
+// centre, for a template of tools/make_disk.py --poles with the volumes
+// given (written to the working directory), with hourglass control
+std::array<double, 2> brazilian_centre(int particles, const std::string &volumes)
+{
+    const std::string molecule =
+        "brazilian_test." + std::to_string(particles) + "." + volumes + ".mol";
+    int me;
+    MPI_Comm_rank(MPI_COMM_WORLD, &me);
+    if (me == 0) {
+        const std::string make = "/usr/bin/python3 " + source_dir() +
+                                 "/tools/make_disk.py --poles --particles " +
+                                 std::to_string(particles) + " --volumes " + volumes + " -o " +
+                                 molecule + " > /dev/null";
+        EXPECT_EQ(std::system(make.c_str()), 0) << make;
+    }
+    MPI_Barrier(MPI_COMM_WORLD);
+    Lammps lmp;
+    const auto forces =
+        run_brazilian(lmp, particles, molecule, "lagrangian total hourglass 5", "normal colour");
+    const double force                = 0.5 * (forces[0] + forces[1]);
+    const double alpha                = 30.0 / outer_ring(particles) * M_PI / 180.0;
+    const std::array<double, 3> exact = two_point_stress(0.0, 0.0, force, alpha, RADIUS);
+    auto *fix                         = lmp.lmp->modify->get_fix_by_id("state");
+    auto *atom                        = lmp.lmp->atom;
+    double local[2]                   = {0.0, 0.0}, centre[2];
+    for (int i = 0; i < atom->nlocal; i++)
+        if (atom->tag[i] == 1) { // the template's first particle is the centre
+            const double *s = fix->array_atom[i];
+            const double p  = SPHGRAN::MieGrueneisen(lead_material()).pressure(s[0], s[1]);
+            local[0]        = s[2] - p;
+            local[1]        = s[3] - p;
+        }
+    MPI_Allreduce(local, centre, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    if (me == 0) std::remove(molecule.c_str());
+    return {centre[0] / exact[0] - 1.0, centre[1] / exact[1] - 1.0};
 }
 } // namespace
 
@@ -1015,9 +1068,11 @@ TEST(Wall, ExactBrazilianFieldAtTheCentre)
 
 // The compression along the load line converges at least at first order
 // (the error halves or better as dp shrinks 1.8 times from 19 to 61
-// particles: -30.7% to -4.5%). The tension across it does not over that
-// range (-7.4% and +7.1%): the open part of the Brazilian comparison
-// (examples/brazilian/README.md), recorded, not asserted.
+// particles: -34.5% to -5.4%); the tension across it is recorded (-27.9%
+// and +4.5%), not asserted: the open part of the Brazilian comparison
+// (examples/brazilian/README.md). (Until 2026-12-21 the disk was created
+// without "rotate", which LAMMPS reads as a random turn: the walls did not
+// load the two pole particles; -30.7% to -4.5% and -7.4% / +7.1% then.)
 TEST(Wall, BrazilianCentreStressesConverge)
 {
     const CentreErrors coarse = brazilian(19), fine = brazilian(61);
@@ -1027,6 +1082,38 @@ TEST(Wall, BrazilianCentreStressesConverge)
     ::testing::Test::RecordProperty("error_yy_19", as_text(coarse.error_yy));
     ::testing::Test::RecordProperty("error_xx_61", as_text(fine.error_xx));
     ::testing::Test::RecordProperty("error_yy_61", as_text(fine.error_yy));
+}
+
+// With hourglass control (lagrangian total hourglass 5) the centre particle
+// agrees with its neighbours, and with the annulus shares of the disk's
+// area (make_disk.py --volumes annulus) its stresses converge to the closed
+// form as the disk is refined (examples/brazilian/README.md): at 127 and
+// 217 particles sigma_yy within 1.5% (measured +0.4% and -0.5%) and
+// sigma_xx, a first-order error, falling at least as (K + 1/2) does, 6.5 /
+// 8.5 (measured +7.3% to +4.3%); with the equal shares of the committed
+// templates, which give the centre particle a third more than its area,
+// sigma_yy is off by more than 5% at 217 particles and grows (measured
+// -5.6% and -6.4%)
+TEST(Wall, BrazilianCentreConvergesWithAnnulusVolumes)
+{
+    const auto coarse = brazilian_centre(127, "annulus"), fine = brazilian_centre(217, "annulus");
+    const auto coarse_equal = brazilian_centre(127, "equal"),
+               fine_equal   = brazilian_centre(217, "equal");
+    EXPECT_LT(std::fabs(coarse[1]), 0.015);
+    EXPECT_LT(std::fabs(fine[1]), 0.015);
+    EXPECT_LT(std::fabs(fine[0]), (6.5 / 8.5) * std::fabs(coarse[0]));
+    EXPECT_GT(std::fabs(fine_equal[1]), 0.05);
+    EXPECT_GT(std::fabs(fine_equal[1]), std::fabs(coarse_equal[1]));
+    for (const auto &[name, value] :
+         std::vector<std::pair<std::string, double>>{{"annulus_xx_127", coarse[0]},
+                                                     {"annulus_yy_127", coarse[1]},
+                                                     {"annulus_xx_217", fine[0]},
+                                                     {"annulus_yy_217", fine[1]},
+                                                     {"equal_xx_127", coarse_equal[0]},
+                                                     {"equal_yy_127", coarse_equal[1]},
+                                                     {"equal_xx_217", fine_equal[0]},
+                                                     {"equal_yy_217", fine_equal[1]}})
+        ::testing::Test::RecordProperty("centre_error_" + name, as_text(value));
 }
 
 // Two colliding disks make one disk contact: Z = 1, both rattlers.
@@ -1179,8 +1266,9 @@ TEST(Pressure, KineticStressOfAMovingDisk)
 {
     Lammps lmp;
     lmp.cmds(disk_scene(19, ""));
-    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1", "velocity all set 3.0 -4.0 0",
-              "fix int all sphgran/integrate", "fix contact all sphgran/contact",
+    lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
+              "velocity all set 3.0 -4.0 0", "fix int all sphgran/integrate",
+              "fix contact all sphgran/contact",
               "fix walls all sphgran/wall xlo -0.015 xhi 0.015 ylo -0.01 yhi 0.01",
               "compute p all sphgran/pressure contact walls", "thermo_style custom step c_p[9]",
               "run 10"});
