@@ -116,11 +116,10 @@ TEST(ElasticDisk, PlainGradientStressesASpinningDisk)
 
 namespace {
 
-// the largest relative deviation of kinetic plus internal energy of the
-// vibrating disk (breathing plus an elliptic mode) over `periods` breathing
-// periods (about 64 steps of 1e-7 s each), sampled every 8 steps: kinetic
-// plus internal energy plus the potential energy (hourglass control's; zero
-// without it)
+// the largest relative deviation of the energy (kinetic, internal, and the
+// pair style's potential energy: hourglass control's, zero without it) of
+// the vibrating disk (breathing plus an elliptic mode) over `periods`
+// breathing periods (about 64 steps of 1e-7 s each), sampled every 8 steps
 double vibrating_disk_energy_deviation(const std::string &pair_options, int periods)
 {
     Lammps lmp;
@@ -384,13 +383,13 @@ TEST(Hourglass, ForceIsMinusTheGradientOfItsEnergy)
 TEST(Hourglass, HomogeneousDeformationsFeelNone)
 {
     double random_energy = 0.0, energy = 0.0;
+    {
+        Lammps random;
+        randomly_strained_disk(random, "hourglass 5");
+        random_energy = random.equal("pe");
+    }
     std::vector<double> force[2];
     for (int k = 0; k < 2; k++) {
-        Lammps lmp;
-        if (k == 0) {
-            randomly_strained_disk(lmp, "hourglass 5");
-            random_energy = lmp.equal("pe");
-        }
         Lammps affine;
         affine.cmds(disk_scene(37, k == 0 ? "lagrangian total hourglass 5" : "lagrangian total"));
         affine.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 0 0 0 1",
