@@ -102,8 +102,10 @@ def main(argv=None):
         out.write("\nMasses\n\n")
         for i, m in enumerate(masses, 1):
             out.write(f"{i} {m:.12g}\n")
+    each = (f"particle mass = {mass:.6g} kg" if args.volumes == "equal" else
+            f"particle masses {masses[0]:.6g} kg (centre) and {masses[-1]:.6g} kg")
     print(f"wrote {args.output}: {n} particles, dp = {spacing:.6g} m, h = {h:.6g} m, "
-          f"particle mass = {mass:.6g} kg (per {args.thickness:g} m thickness)")
+          f"{each} (per {args.thickness:g} m thickness)")
     return 0
 
 
