@@ -1395,12 +1395,11 @@ void PairSPHGranElastic::compute_hourglass()
       // X_j - X_i, its length, and u_j - u_i (as pass 1 forms it: the
       // discrepancy is a difference of small terms, not of squared lengths)
       const double dX = reference[j][REF_X] - kxi, dY = reference[j][REF_Y] - kyi;
-      const double reference_squared = dX * dX + dY * dY;
-      const double inverse_reference = 1.0 / std::sqrt(reference_squared);
+      const double inverse_reference = 1.0 / std::sqrt(dX * dX + dY * dY);
       const double du_x = (pj.x - pi.x) - dX, du_y = (pj.y - pi.y) - dY;
       const double stiffness = hourglass_pair_stiffness(
           hourglass_alpha, 0.5 * (shear_i + materials[pj.type].G), volume_i,
-          reference[j][REF_VOLUME], pair_w[p], reference_squared);
+          reference[j][REF_VOLUME], pair_w[p], inverse_reference);
       // y_ji (x) X_ji = (F_j (X_j - X_i)) (x) (X_j - X_i): both sides take +X_ij
       Eigen::Vector2d predicted_i, predicted_j;
       const double delta_i =

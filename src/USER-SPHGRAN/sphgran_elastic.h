@@ -220,12 +220,13 @@ inline void quadratic_gradient_weight(const double *rows, double dx, double dy, 
 // through F_i, dE/dF_i = -A_i with A_i = sum_j k_ij delta_ij y_ij (x)
 // (X_j - X_i) / r0_ij, y_ij = F_i (X_j - X_i), which enters the momentum
 // equation like a first Piola stress -A_i / V0_i.
+// (from 1 / r0_ij, which the pair loop needs anyway: one division per pair)
 inline double hourglass_pair_stiffness(double alpha, double shear_modulus, double volume_i,
                                        double volume_j, double reference_kernel,
-                                       double reference_distance_squared)
+                                       double inverse_reference_distance)
 {
-  return alpha * shear_modulus * volume_i * volume_j * reference_kernel /
-      reference_distance_squared;
+  return alpha * shear_modulus * volume_i * volume_j * reference_kernel *
+      inverse_reference_distance * inverse_reference_distance;
 }
 
 // delta_ij for the reference separation X = X_j - X_i, the pair's
