@@ -4,7 +4,8 @@
 # with each contact law (colour-rim2: the colour law with rim_points 2;
 # outline: the outline law; outline-bspline: with curve bspline;
 # outline-bspline-one: that with sides one, the overlap integrated along
-# one disk of a pair) and
+# one disk of a pair; outline-bspline-centres: with resultant centres, each
+# contact's loads along the line of centres, through both centres) and
 # in.packing-free (SPH alone), interleaved, REPEATS
 # runs of STEPS steps each on 1 rank; prints the median loop and Modify
 # times (fix sphgran/integrate, plus fix sphgran/contact where present) and
@@ -17,7 +18,7 @@ lmp=$(realpath "$1")
 repeats=${2:-3}
 steps=${3:-200}
 cd "$(dirname "$0")/throughput"
-laws=(colour colour-rim2 outline outline-bspline outline-bspline-one central average free)
+laws=(colour colour-rim2 outline outline-bspline outline-bspline-one outline-bspline-centres central average free)
 declare -A loops modifies
 for ((r = 0; r < repeats; r++)); do
   for law in "${laws[@]}"; do
@@ -27,6 +28,8 @@ for ((r = 0; r < repeats; r++)); do
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal colour -var rim_points 2 -log none)
     elif [ "$law" = outline-bspline-one ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "sides one" -log none)
+    elif [ "$law" = outline-bspline-centres ]; then
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "resultant centres" -log none)
     elif [ "$law" = outline-bspline ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -log none)
     else

@@ -341,6 +341,25 @@ TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
             }
 }
 
+// resultant centres: oblique collisions as above, every contact's loads
+// along the line of centres through both centres of mass: no couple, no
+// spin (the disks' angular momenta change only by their own SPH forces,
+// which conserve it), deflection as smooth disks', energy lost.
+TEST(Collision, CentredResultantCollidesWithoutSpin)
+{
+    for (int particles : {61, 127})
+        for (double offset : {0.2, 0.4, 0.6}) {
+            const Oblique o =
+                oblique_collision(particles, "outline curve bspline resultant centres", offset);
+            const std::string where = std::to_string(particles) + " " + std::to_string(offset);
+            EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-12) << where;
+            EXPECT_LT(std::fabs(o.angular_momentum_change), 1e-12) << where;
+            EXPECT_LT(o.energy_change, 0.0) << where;
+            EXPECT_LT(o.rim_speed, 1e-12) << where;
+            EXPECT_NEAR(o.deflection_over_ideal, 1.0, 0.05) << where;
+        }
+}
+
 namespace {
 
 // two resting disks (the second turned by `turn` degrees), centres
@@ -440,6 +459,33 @@ TEST(Contact, ColourLawRegistrationScan)
                                                 as_text(*range.second / mean));
             }
         }
+}
+
+// resultant centres on the registration scan: the force on a resting disk
+// is the outline law's component along the line of centres (the same
+// overlap, the same Eq. 36 penalty: exactly), with nothing across it and
+// no torque about either disk's centre of mass, at every registration.
+TEST(Contact, CentredResultantScan)
+{
+    for (int particles : {37, 61}) {
+        const double dp          = ring_spacing(particles, RADIUS);
+        const double rim_spacing = 60.0 / outer_ring(particles);
+        for (double overlap : {0.05, 0.15})
+            for (int k = 0; k < 12; k++) {
+                const double distance = 2.0 * RADIUS - overlap * dp, turn = rim_spacing * k / 12.0;
+                const RestingPair plain =
+                    resting_pair(particles, distance, turn, "normal outline curve bspline");
+                const RestingPair centred = resting_pair(
+                    particles, distance, turn, "normal outline curve bspline resultant centres");
+                const std::string where = std::to_string(particles) + " " +
+                                          std::to_string(overlap) + " " + std::to_string(k);
+                EXPECT_GT(plain.fx, 0.0) << where;
+                EXPECT_NEAR(centred.fx, plain.fx, 1e-12 * plain.fx) << where;
+                EXPECT_LT(std::fabs(centred.fy), 1e-12 * plain.fx) << where;
+                EXPECT_LT(std::fabs(centred.torque_a), 1e-12 * plain.fx * RADIUS) << where;
+                EXPECT_LT(std::fabs(centred.torque_b), 1e-12 * plain.fx * RADIUS) << where;
+            }
+    }
 }
 
 // The contact is at the outline: two resting disks whose centres are
@@ -606,6 +652,33 @@ TEST(Wall, SqueezedColumnDoesNotSpin)
         }
 }
 
+// A disk squeezed between two walls at an orientation where the outline
+// law's registration torque turns it (bench/settled_registration): with
+// resultant centres each wall's pushes pass through its centre of mass and
+// it does not turn; without, it does.
+TEST(Wall, CentredResultantSqueezedDiskDoesNotTurn)
+{
+    for (const std::string resultant : {"", " resultant centres"}) {
+        Lammps lmp;
+        lmp.cmds(disk_scene(61, ""));
+        const double dp = ring_spacing(61, RADIUS), wall = RADIUS - 0.1 * dp;
+        lmp.cmds({"create_atoms 0 single 0 0 0 mol disk 1 rotate 5 0 0 1",
+                  "fix int all sphgran/integrate",
+                  "fix contact all sphgran/contact normal outline curve bspline" + resultant,
+                  "fix wall all sphgran/wall xlo " + std::to_string(-wall) + " xhi " +
+                      std::to_string(wall),
+                  "run 1000"});
+        const double spin =
+            RADIUS * std::fabs(lmp.equal("angmom(all,z)") / lmp.equal("inertia(all,zz)"));
+        EXPECT_GT(lmp.equal("f_wall[1]"), 0.0) << resultant;
+        if (resultant.empty())
+            EXPECT_GT(spin, 1e-6) << resultant;
+        else
+            EXPECT_LT(spin, 1e-12) << resultant;
+        ::testing::Test::RecordProperty("squeezed_rim_speed" + resultant, as_text(spin));
+    }
+}
+
 // The wall needs the contact fix's rim segments of the same step.
 // One contact model: a wall takes fix sphgran/contact's (its law and its
 // Eq. 43 contact length per particle, area), and the push of a resting disk
@@ -662,8 +735,8 @@ TEST(Wall, RimPointsOnOneRankAndTwoRanksAgree)
     MPI_Comm_rank(MPI_COMM_WORLD, &me);
     if (nprocs < 2) GTEST_SKIP() << "run under mpirun -np 2";
     const double dp = ring_spacing(61, RADIUS);
-    for (const std::string options :
-         {"normal colour rim_points 2", "normal outline curve circles"}) {
+    for (const std::string options : {"normal colour rim_points 2", "normal outline curve circles",
+                                      "normal outline curve bspline resultant centres"}) {
         auto scene = disk_scene(61, "");
         scene.insert(scene.end(),
                      {"create_atoms 0 single 0 0 0 mol disk 1 rotate 3 0 0 1",
@@ -757,6 +830,10 @@ TEST(Collision, OneRankAndTwoRanksAgree)
     one_rank_and_two_ranks_agree(
         two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline sides one"),
         "outline_bspline_one_side");
+    // resultant centres: a contact's moments summed over the ranks
+    one_rank_and_two_ranks_agree(
+        two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline resultant centres"),
+        "outline_bspline_centres");
 }
 
 // The same for a disk and one 1.4 times larger on 1.4 times the spacing

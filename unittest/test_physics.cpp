@@ -674,6 +674,64 @@ TEST(ContactLaw, OutlineBSplineCurve)
     EXPECT_NEAR(on_line.point.y, 2.0, 1e-15);
 }
 
+// resultant centres: a contact's loads on a disk, redistributed along e,
+// keep their resultant's component along e, pass through the centre (no
+// torque about it), keep a patch symmetric about e as it was, and leave a
+// patch of one point on the line through the centre as it was.
+TEST(ContactLaw, CentredLoadsPassThroughTheCentre)
+{
+    const Vec2 e = {std::cos(0.4), std::sin(0.4)};
+    // an uneven patch: loads pushing mostly along e, a little across it,
+    // on points beside the line through the centre (offsets of a rim at 3)
+    std::vector<Vec2> offsets, forces;
+    for (int k = 0; k < 5; k++) {
+        const double angle = 0.4 + M_PI + (k - 1.7) * 0.25;
+        offsets.push_back({3.0 * std::cos(angle), 3.0 * std::sin(angle)});
+        const double push = 1.0 + 0.3 * k - 0.1 * k * k;
+        forces.push_back({push * e.x - 0.05 * k * e.y, push * e.y + 0.05 * k * e.x});
+    }
+    PatchMoments moments;
+    double along = 0.0, torque_before = 0.0;
+    for (size_t k = 0; k < offsets.size(); k++) {
+        moments.add(forces[k], offsets[k], e);
+        along += dot(forces[k], e);
+        torque_before += offsets[k].x * forces[k].y - offsets[k].y * forces[k].x;
+    }
+    Vec2 sum      = {0.0, 0.0};
+    double torque = 0.0;
+    for (size_t k = 0; k < offsets.size(); k++) {
+        const Vec2 load = centred_load(forces[k], offsets[k], e, moments);
+        EXPECT_NEAR(load.x * e.y - load.y * e.x, 0.0, 1e-15); // along e
+        EXPECT_GT(dot(load, e), 0.0);                         // each share keeps its sign
+        sum.x += load.x;
+        sum.y += load.y;
+        torque += offsets[k].x * load.y - offsets[k].y * load.x;
+    }
+    EXPECT_GT(std::fabs(torque_before), 0.1 * along); // the patch did miss the centre
+    EXPECT_NEAR(sum.x, along * e.x, 1e-14 * along);
+    EXPECT_NEAR(sum.y, along * e.y, 1e-14 * along);
+    EXPECT_NEAR(torque, 0.0, 1e-14 * along * 3.0);
+
+    // symmetric about e: the loads along e as they were
+    PatchMoments symmetric;
+    const Vec2 t     = {-e.y, e.x};
+    const Vec2 left  = {-3.0 * e.x + 0.5 * t.x, -3.0 * e.y + 0.5 * t.y},
+               right = {-3.0 * e.x - 0.5 * t.x, -3.0 * e.y - 0.5 * t.y};
+    const Vec2 push  = {2.0 * e.x, 2.0 * e.y};
+    symmetric.add(push, left, e);
+    symmetric.add(push, right, e);
+    const Vec2 kept = centred_load(push, left, e, symmetric);
+    EXPECT_NEAR(kept.x, push.x, 1e-15);
+    EXPECT_NEAR(kept.y, push.y, 1e-15);
+
+    // one point (no spread to move): its load along e, as it was
+    PatchMoments single;
+    single.add(push, left, e);
+    const Vec2 alone = centred_load(push, left, e, single);
+    EXPECT_NEAR(alone.x, push.x, 1e-15);
+    EXPECT_NEAR(alone.y, push.y, 1e-15);
+}
+
 // The nearest point of a chain on a circle (a 24-particle rim of radius 4):
 // at the circle's distance and along the radius to round-off (the curve is
 // the circle), on the line through p along `outward` (the force exerts no

@@ -35,6 +35,7 @@
 #include "sphgran_contact.h"
 #include "sphgran_gather.h"
 #include "sphgran_kernel.h"
+#include "sphgran_resultant.h"
 #include "update.h"
 
 #include <algorithm>
@@ -74,6 +75,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
 {
   if (strcmp(group->names[igroup], "all") != 0)
     error->all(FLERR, "Fix sphgran/contact acts between all disks: use group all");
+  resultants = new CentredResultants;
   peratom_flag = 1;
   size_peratom_cols = NBOUNDARY;
   peratom_freq = 1;
@@ -91,7 +93,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
   // this fix keeps ContactModel's own default, the colour law, which needs
   // no rim segments)
   model->law = ContactModel::OUTLINE;
-  bool sides_given = false, curve_given = false;
+  bool sides_given = false, curve_given = false, resultant_given = false;
   int iarg = 3;
   // a keyword of two words: false for the first, true for the second
   auto one_of_two = [&](const char *first, const char *second, const char *message) {
@@ -145,6 +147,16 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
       continue;
     }
+    if (strcmp(arg[iarg], "resultant") == 0) {
+      model->centred_resultant = one_of_two(
+          "nodes", "centres",
+          "Fix sphgran/contact: resultant must be 'nodes' (each node's force along its own "
+          "line, the default) or 'centres' (each contact's resultant along the line of the "
+          "disks' centres of mass, through both), not {}");
+      resultant_given = true;
+      iarg += 2;
+      continue;
+    }
     if (strcmp(arg[iarg], "rim_points") == 0) {
       model->rim_points = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (model->rim_points < 0 || model->rim_points > 15)
@@ -175,7 +187,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Unknown fix sphgran/contact keyword: {} (expected threshold, critical_angle, "
-                 "area, every, interior, normal, rim_points, curve, sides)",
+                 "area, every, interior, normal, rim_points, curve, sides, resultant)",
                  arg[iarg]);
     }
     iarg += 2;
@@ -189,6 +201,10 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR,
                "Fix sphgran/contact: sides chooses which disks' segments carry the outline "
                "law; use it with normal outline");
+  if (resultant_given && model->centred_resultant && model->law != ContactModel::OUTLINE)
+    error->all(FLERR,
+               "Fix sphgran/contact: resultant centres applies to the outline law; use it "
+               "with normal outline");
   if (model->rim_points > 0 && model->law != ContactModel::COLOUR)
     error->all(FLERR,
                "Fix sphgran/contact: rim_points refines the colour law only; use it "
@@ -214,6 +230,7 @@ FixSPHGranContact::~FixSPHGranContact()
 {
   atom->delete_callback(id, Atom::GROW);
   delete model;
+  delete resultants;
   memory->destroy(boundary);
   memory->destroy(slots);
   memory->destroy(candidate);
@@ -1146,6 +1163,9 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
   for (int i = 0; i < nall; i++) rim_force[i][0] = rim_force[i][1] = 0.0;
   contacts.clear();
   const int nsegments = (int) segment_first.size() - 1;
+  const bool centred = model->centred_resultant;
+  const std::vector<double> *centres = centred ? &disk_mass_centres() : nullptr;
+  if (centred) resultants->clear();
   struct Node {
     CurveSample a;
     ChainPoint near;
@@ -1222,6 +1242,8 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
           },
           RIM_SKIP * d_a, t, w);
       double total_x = 0.0, total_y = 0.0, where_x = 0.0, where_y = 0.0, weight = 0.0;
+      int on_a = -1, on_b = -1;    // resultant centres: this contact's two sides
+      Vec2 away_from_b = {0.0, 0.0};
       for (int n = 0; n < nnodes; n++) {
         Node node;
         double slope;
@@ -1253,20 +1275,39 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
             traction, material, segment_a.line_weight(w[n], node.a.tangent), touching_kernel,
             model->both_sides ? 0.5 : 1.0);
         const double fx = push * outward.x, fy = push * outward.y;    // on x_t
-        for (int m = 0; m < 4; m++) {
-          rim_force[parents[m]][0] += node.a.beta[m] * fx;
-          rim_force[parents[m]][1] += node.a.beta[m] * fy;
-          rim_force[other[m]][0] -= node.near.beta[m] * fx;
-          rim_force[other[m]][1] -= node.near.beta[m] * fy;
+        if (centred) {
+          if (on_a < 0) {
+            // each disk pushed away from the other along their line of centres
+            double between[3] = {(*centres)[3 * pa.molecule] - (*centres)[3 * disk],
+                                 (*centres)[3 * pa.molecule + 1] - (*centres)[3 * disk + 1], 0.0};
+            domain->minimum_image(between);
+            const double distance = std::sqrt(between[0] * between[0] + between[1] * between[1]);
+            away_from_b = {between[0] / distance, between[1] / distance};
+            on_a = resultants->begin(pa.molecule, disk, away_from_b);
+            on_b = resultants->begin(disk, pa.molecule, {-away_from_b.x, -away_from_b.y});
+          }
+          for (int m = 0; m < 4; m++) {
+            resultants->add(on_a, parents[m], offset_from_centre(parents[m], *centres),
+                            {node.a.beta[m] * fx, node.a.beta[m] * fy});
+            resultants->add(on_b, other[m], offset_from_centre(other[m], *centres),
+                            {-node.near.beta[m] * fx, -node.near.beta[m] * fy});
+          }
+        } else {
+          for (int m = 0; m < 4; m++) {
+            rim_force[parents[m]][0] += node.a.beta[m] * fx;
+            rim_force[parents[m]][1] += node.a.beta[m] * fy;
+            rim_force[other[m]][0] -= node.near.beta[m] * fx;
+            rim_force[other[m]][1] -= node.near.beta[m] * fy;
+          }
         }
         const Vec2 &q = node.near.q;
         const double rx = node.a.point.x - q.x, ry = node.a.point.y - q.y;
-        if (evflag) {
+        if (evflag && !centred) {
           double v[6] = {rx * fx, ry * fy, 0.0, rx * fy, 0.0, 0.0};
           int owner[1] = {a};
           v_tally(1, owner, 1.0, v);
         }
-        couple += rx * fy - ry * fx;
+        if (!centred) couple += rx * fy - ry * fx;    // centred loads exert none
         total_x += fx;
         total_y += fy;
         where_x += push * 0.5 * (node.a.point.x + q.x);
@@ -1275,17 +1316,70 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
       }
       if (weight <= 0.0) continue;
       ncontacts += 1.0;
+      if (centred) {    // the record's force as centred: along the line of centres
+        const double along = total_x * away_from_b.x + total_y * away_from_b.y;
+        total_x = along * away_from_b.x;
+        total_y = along * away_from_b.y;
+      }
       // force on the other disk from this segment's
       contacts.push_back(
           {pa.molecule, disk, -total_x, -total_y, where_x / weight, where_y / weight});
     }
   }
+  if (centred)
+    resultants->apply(world, [&](int i, double fx, double fy) {
+      rim_force[i][0] += fx;
+      rim_force[i][1] += fy;
+      if (evflag) {    // the loads' virial, summed over both disks of each contact
+        const double *xi = atom->x[i];
+        double v[6] = {xi[0] * fx, xi[1] * fy, 0.0, xi[0] * fy, 0.0, 0.0};
+        v_tally(1, &i, 1.0, v);
+      }
+    });
   comm->reverse_comm(this);
   double **f = atom->f;
   for (int i = 0; i < nlocal; i++) {
     f[i][0] += rim_force[i][0];
     f[i][1] += rim_force[i][1];
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+const std::vector<double> &FixSPHGranContact::disk_mass_centres()
+{
+  // the contact and the walls ask in the same force evaluation
+  if (gathered_mass_centres == evaluation) return mass_centres;
+  gathered_mass_centres = evaluation;
+  const tagint ndisks = largest_disk_id();
+  std::vector<double> local(3 * (ndisks + 1), 0.0);
+  mass_centres.assign(3 * (ndisks + 1), 0.0);
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double unwrapped[3];
+    domain->unmap(x[i], atom->image[i], unwrapped);
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    double *disk = &local[3 * atom->molecule[i]];
+    disk[0] += m * unwrapped[0];
+    disk[1] += m * unwrapped[1];
+    disk[2] += m;
+  }
+  MPI_Allreduce(local.data(), mass_centres.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+  for (tagint d = 0; d <= ndisks; d++)
+    if (mass_centres[3 * d + 2] > 0.0) {
+      mass_centres[3 * d] /= mass_centres[3 * d + 2];
+      mass_centres[3 * d + 1] /= mass_centres[3 * d + 2];
+    }
+  return mass_centres;
+}
+
+Vec2 FixSPHGranContact::offset_from_centre(int i, const std::vector<double> &centres) const
+{
+  const tagint disk = atom->molecule[i];
+  double offset[3] = {atom->x[i][0] - centres[3 * disk], atom->x[i][1] - centres[3 * disk + 1],
+                      0.0};
+  domain->minimum_image(offset);
+  return {offset[0], offset[1]};
 }
 
 /* ----------------------------------------------------------------------

@@ -33,6 +33,8 @@ namespace SPHGRAN {
 struct ColourReference;
 struct CubicSpline2D;
 struct ContactModel;
+class CentredResultants;
+struct Vec2;
 }    // namespace SPHGRAN
 
 namespace LAMMPS_NS {
@@ -82,6 +84,11 @@ class FixSPHGranContact : public Fix {
   // centroid x, y and particle count of each disk (index = molecule ID, 0
   // unused) from unwrapped positions, on all ranks; collective
   const std::vector<double> &disk_centres();
+  // centre of mass x, y and mass of each disk (index = molecule ID, 0
+  // unused) from unwrapped positions, on all ranks; collective
+  const std::vector<double> &disk_mass_centres();
+  // x_i - the centre of mass of its disk (minimum image), for resultant centres
+  SPHGRAN::Vec2 offset_from_centre(int i, const std::vector<double> &centres) const;
 
   // the rim points (rim_points N), for fix sphgran/wall: N, the rim
   // segments of the last build (4 atoms each: prev, a, b, next; a owned,
@@ -180,6 +187,10 @@ class FixSPHGranContact : public Fix {
   void post_force_outline();
   // deepest_pair (when not null): the two disks of the deepest overlap
   void outline_forces(double &ncontacts, double &couple, double &deepest, tagint *deepest_pair);
+  // resultant centres: the outline law's loads of a step, centred at its end
+  SPHGRAN::CentredResultants *resultants = nullptr;
+  std::vector<double> mass_centres;
+  bigint gathered_mass_centres = -1;    // the evaluation mass_centres are of
 
   void detect_boundary();
   void update_normals();

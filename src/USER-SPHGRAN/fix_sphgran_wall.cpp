@@ -31,6 +31,7 @@
 #include "sphgran_contact.h"
 #include "sphgran_gather.h"
 #include "sphgran_kernel.h"
+#include "sphgran_resultant.h"
 #include "update.h"
 #include "variable.h"
 
@@ -63,6 +64,7 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
     area_given(false), mirror(0), force_flag(0), pair(nullptr), contact(nullptr)
 {
   comm_reverse = 2;
+  resultants = new CentredResultants;
   vector_flag = 1;
   size_vector = 2 * NFACES;
   global_freq = 1;
@@ -124,6 +126,7 @@ FixSPHGranWall::FixSPHGranWall(LAMMPS *lmp, int narg, char **arg) :
 FixSPHGranWall::~FixSPHGranWall()
 {
   delete model;
+  delete resultants;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -358,6 +361,10 @@ void FixSPHGranWall::segment_pushes()
   if ((int) rim_force.size() < 2 * nall) rim_force.resize(2 * nall);
   std::fill(rim_force.begin(), rim_force.begin() + 2 * nall, 0.0);
 
+  // resultant centres: each disk's push from each wall through its centre of mass
+  const bool centred = outline && model->centred_resultant;
+  const std::vector<double> *centres = centred ? &contact->disk_mass_centres() : nullptr;
+  if (centred) resultants->clear();
   for (size_t s = 0; s + 3 < segments.size(); s += 4) {
     const int *parents = &segments[s];
     const int a = parents[1], itype = type[a];
@@ -394,6 +401,7 @@ void FixSPHGranWall::segment_pushes()
       }
       if (nnodes == 0) continue;
       const Vec2 n_w = inward[k];
+      int on_disk = -1;    // resultant centres: this segment's loads from wall k
       const double touching_kernel = pair->kernel(itype, itype).value(d0);
       for (int n = 0; n < nnodes; n++) {
         const auto material = pair->surface_material(a, parents[2], t[n]);
@@ -418,9 +426,16 @@ void FixSPHGranWall::segment_pushes()
           push = w[n] * wall_push(material, k, height(sample.point), velocity);
         }
         if (push <= 0.0) continue;
-        for (int m = 0; m < 4; m++) {
-          rim_force[2 * parents[m]] += sample.beta[m] * push * n_w.x;
-          rim_force[2 * parents[m] + 1] += sample.beta[m] * push * n_w.y;
+        if (centred) {
+          if (on_disk < 0) on_disk = resultants->begin(atom->molecule[a], -1 - k, n_w);
+          for (int m = 0; m < 4; m++)
+            resultants->add(on_disk, parents[m], contact->offset_from_centre(parents[m], *centres),
+                            {sample.beta[m] * push * n_w.x, sample.beta[m] * push * n_w.y});
+        } else {
+          for (int m = 0; m < 4; m++) {
+            rim_force[2 * parents[m]] += sample.beta[m] * push * n_w.x;
+            rim_force[2 * parents[m] + 1] += sample.beta[m] * push * n_w.y;
+          }
         }
         wall_force[k] += push;
         wall_moment[k] += push * (k < 2 ? sample.point.y : sample.point.x);
@@ -428,6 +443,11 @@ void FixSPHGranWall::segment_pushes()
       }
     }
   }
+  if (centred)
+    resultants->apply(world, [&](int i, double fx, double fy) {
+      rim_force[2 * i] += fx;
+      rim_force[2 * i + 1] += fy;
+    });
   comm->reverse_comm(this);
   double **f = atom->f;
   for (int i = 0; i < nlocal; i++) {

@@ -32,6 +32,7 @@ FixStyle(sphgran/wall,FixSPHGranWall);
 #include <vector>
 
 namespace SPHGRAN {
+class CentredResultants;
 struct ContactModel;
 struct SurfaceMaterial;
 struct Vec2;
@@ -101,6 +102,8 @@ class FixSPHGranWall : public Fix {
   double wall_push(const SPHGRAN::SurfaceMaterial &material, int face, double distance,
                    const SPHGRAN::Vec2 &velocity) const;
   void segment_pushes();
+  // resultant centres (fix sphgran/contact): the pushes of a step, centred at its end
+  SPHGRAN::CentredResultants *resultants = nullptr;
 };
 
 }    // namespace LAMMPS_NS

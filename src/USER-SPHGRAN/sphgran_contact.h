@@ -226,6 +226,58 @@ inline double outline_push(double traction, double contact_length, double node_w
   return share * contact_length * node_weight * volume * touching_kernel * traction;
 }
 
+// The outline law puts a contact's load on a few rim particles of each
+// disk, and where the discrete disk, squeezed, loads them unevenly the
+// resultant misses the disk's centre: a registration torque that spins the
+// disks of a packing, which round frictionless disks never feel. With
+// resultant centres each contact's loads on one disk, forces f_k at
+// offsets x_k - c from its centre of mass c, are replaced by loads along
+// one direction e (for two disks the line of their centres, for a wall its
+// normal): f'_k = (f_k . e) (1 - m (s_k - m) / var) e, with s_k = (x_k - c)
+// . t across e and m, var the mean and variance of s_k weighted by the
+// shares f_k . e. They sum to the old resultant's component along e, keep
+// each share's sign and its proportion to its neighbours' to first order
+// in m, and their first moment across e is zero: the line of action passes
+// through c. Two disks loaded so by +-R e along their line of centres
+// exchange no couple and exert no torque on either; a disk's spin changes
+// only by its own SPH forces (none, with an angular-momentum-exact form).
+
+// the shares' sums over one contact's loads on one disk
+struct PatchMoments {
+  double along = 0.0;     // sum f . e
+  double first = 0.0;     // sum (f . e) s
+  double second = 0.0;    // sum (f . e) s^2
+
+  void add(const Vec2 &force, const Vec2 &offset, const Vec2 &direction)
+  {
+    const double share = dot(force, direction);
+    const double across = direction.x * offset.y - direction.y * offset.x;
+    along += share;
+    first += share * across;
+    second += share * across * across;
+  }
+  // m / var of the shares' s (0 for a patch of one point, which keeps its load)
+  double shift(double &mean) const
+  {
+    if (along == 0.0) return mean = 0.0;
+    mean = first / along;
+    const double spread = second / along;
+    const double variance = spread - mean * mean;
+    return variance > 1.0e-12 * spread ? mean / variance : 0.0;
+  }
+};
+
+// the load that replaces `force` at `offset` from the disk's centre of mass
+inline Vec2 centred_load(const Vec2 &force, const Vec2 &offset, const Vec2 &direction,
+                         const PatchMoments &moments)
+{
+  double mean;
+  const double shift = moments.shift(mean);
+  const double across = direction.x * offset.y - direction.y * offset.x;
+  const double load = dot(force, direction) * (1.0 - shift * (across - mean));
+  return {load * direction.x, load * direction.y};
+}
+
 // The contact model that fix sphgran/contact and fix sphgran/wall share
 // (as GRANULAR's GranularModel serves pair granular and fix wall/gran): the
 // law, the colour law's rim points and Eq. 43's contact length per particle
@@ -242,6 +294,9 @@ struct ContactModel {
   // of the traction (sides both); else only those of the disk of the lower
   // ID, with all of it (sides one)
   bool both_sides = true;
+  // outline law: each contact's loads on a disk along one line through its
+  // centre of mass (resultant centres; sphgran_resultant.h)
+  bool centred_resultant = false;
   double area_factor = 1.0;    // A_i / d_i
 
   // the rim segments carry the contact (rim points or the outline law)
