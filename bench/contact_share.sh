@@ -2,7 +2,8 @@
 # The contact's share of the step on the dense packing of bench/throughput
 # (392 disks x 61 particles, every disk pressing on six others): in.packing
 # with each contact law (colour-rim2: the colour law with rim_points 2;
-# outline: the outline law; outline-bspline: with curve bspline;
+# outline: the outline law, its nodes' own forces (resultant nodes);
+# outline-bspline: with curve bspline;
 # outline-bspline-one: that with sides one, the overlap integrated along
 # one disk of a pair; outline-bspline-centres: with resultant centres, each
 # contact's loads along the line of centres, through both centres) and
@@ -27,11 +28,13 @@ for ((r = 0; r < repeats; r++)); do
     elif [ "$law" = colour-rim2 ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal colour -var rim_points 2 -log none)
     elif [ "$law" = outline-bspline-one ]; then
-      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "sides one" -log none)
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "sides one resultant nodes" -log none)
     elif [ "$law" = outline-bspline-centres ]; then
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "resultant centres" -log none)
     elif [ "$law" = outline-bspline ]; then
-      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -log none)
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var curve bspline -var contact_options "resultant nodes" -log none)
+    elif [ "$law" = outline ]; then
+      out=$("$lmp" -in in.packing -var steps "$steps" -var normal outline -var contact_options "resultant nodes" -log none)
     else
       out=$("$lmp" -in in.packing -var steps "$steps" -var normal "$law" -log none)
     fi

@@ -316,7 +316,8 @@ TEST(Collision, CorrectedMomentumKeepsAngularMomentum)
 // the measured restitution (the criteria of the smooth contact; measured
 // values in doc/fix_sphgran_contact.rst).
 // The same with the B-spline curve (curve bspline), and with the overlap
-// integrated along one disk only (sides one, at 61 particles).
+// integrated along one disk only (sides one, at 61 particles). The nodes'
+// own forces (resultant nodes; resultant centres: CentredResultantCollidesWithoutSpin).
 TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
 {
     for (const std::string curve : {"", " curve bspline", " curve bspline sides one"})
@@ -324,7 +325,8 @@ TEST(Collision, OutlineLawCollidesLikeSmoothDisks)
             for (double offset : {0.2, 0.4, 0.6}) {
                 const bool one_side = curve.find("sides one") != std::string::npos;
                 if (one_side && particles != 61) continue;
-                const Oblique o = oblique_collision(particles, "outline" + curve, offset);
+                const Oblique o =
+                    oblique_collision(particles, "outline" + curve + " resultant nodes", offset);
                 const std::string where =
                     std::to_string(particles) + " " + std::to_string(offset) + curve;
                 EXPECT_LT(std::fabs(o.contact_angular_impulse), 1e-10) << where;
@@ -400,13 +402,16 @@ RestingPair resting_pair(int particles, double distance, double turn,
 // ripple: the criteria of rim points, torque below 0.01 F_n R and F_n within
 // 10% (measured in doc/fix_sphgran_contact.rst), whether the overlap is
 // integrated along both disks (the default, sides both) or one (sides one).
+// The outline law's nodes' own forces (resultant nodes; the default,
+// resultant centres, has no torque by construction: CentredResultantScan).
 TEST(Contact, ColourLawRegistrationScan)
 {
-    for (const std::string options :
-         {"normal colour", "normal colour rim_points 2", "normal outline curve circles",
-          "normal outline curve bspline", "normal outline curve bspline sides one"})
+    for (const std::string options : {"normal colour", "normal colour rim_points 2",
+                                      "normal outline curve circles resultant nodes",
+                                      "normal outline curve bspline resultant nodes",
+                                      "normal outline curve bspline sides one resultant nodes"})
         for (int particles : {19, 37, 61, 127}) {
-            const bool outline = options == "normal outline curve circles";
+            const bool outline = options == "normal outline curve circles resultant nodes";
             if (particles < 61 && options.find("normal outline") == std::string::npos) continue;
             const double dp          = ring_spacing(particles, RADIUS);
             const double rim_spacing = 60.0 / outer_ring(particles);
@@ -473,8 +478,8 @@ TEST(Contact, CentredResultantScan)
         for (double overlap : {0.05, 0.15})
             for (int k = 0; k < 12; k++) {
                 const double distance = 2.0 * RADIUS - overlap * dp, turn = rim_spacing * k / 12.0;
-                const RestingPair plain =
-                    resting_pair(particles, distance, turn, "normal outline curve bspline");
+                const RestingPair plain = resting_pair(
+                    particles, distance, turn, "normal outline curve bspline resultant nodes");
                 const RestingPair centred = resting_pair(
                     particles, distance, turn, "normal outline curve bspline resultant centres");
                 const std::string where = std::to_string(particles) + " " +
@@ -658,7 +663,7 @@ TEST(Wall, SqueezedColumnDoesNotSpin)
 // it does not turn; without, it does.
 TEST(Wall, CentredResultantSqueezedDiskDoesNotTurn)
 {
-    for (const std::string resultant : {"", " resultant centres"}) {
+    for (const std::string resultant : {" resultant nodes", " resultant centres"}) {
         Lammps lmp;
         lmp.cmds(disk_scene(61, ""));
         const double dp = ring_spacing(61, RADIUS), wall = RADIUS - 0.1 * dp;
@@ -671,7 +676,7 @@ TEST(Wall, CentredResultantSqueezedDiskDoesNotTurn)
         const double spin =
             RADIUS * std::fabs(lmp.equal("angmom(all,z)") / lmp.equal("inertia(all,zz)"));
         EXPECT_GT(lmp.equal("f_wall[1]"), 0.0) << resultant;
-        if (resultant.empty())
+        if (resultant == " resultant nodes")
             EXPECT_GT(spin, 1e-6) << resultant;
         else
             EXPECT_LT(spin, 1e-12) << resultant;
@@ -824,11 +829,12 @@ TEST(Collision, OneRankAndTwoRanksAgree)
     // the outline law's forces on ghosts too, and its chains across the ranks
     one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve circles"),
                                  "outline");
-    one_rank_and_two_ranks_agree(two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline"),
-                                 "outline_bspline");
+    one_rank_and_two_ranks_agree(
+        two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline resultant nodes"),
+        "outline_bspline");
     // sides one: every rank picks the same side (the disk of the lower ID)
     one_rank_and_two_ranks_agree(
-        two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline sides one"),
+        two_disks(1.0, 0.3 * RADIUS, 61, "normal outline curve bspline sides one resultant nodes"),
         "outline_bspline_one_side");
     // resultant centres: a contact's moments summed over the ranks
     one_rank_and_two_ranks_agree(

@@ -285,7 +285,7 @@ TEST(BadInput, ContactWallAndCyclic)
     expect_error(scene, "fix c all sphgran/contact normal colour resultant centres",
                  "resultant centres applies to the outline law; use it with normal outline");
     expect_error(scene, "fix c all sphgran/contact normal outline resultant middle",
-                 "resultant must be 'nodes'.*or 'centres'");
+                 "resultant must be 'centres'.*or 'nodes'");
     // 7-particle disks have no rim segments: the outline law, the default,
     // would have gaps; the message names the law that serves them
     auto hexagons = disk_scene(7, "");

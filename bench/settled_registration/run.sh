@@ -8,7 +8,7 @@ lmp=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 shift
 cd "$(dirname "$0")"
 sizes=${*:-37 61 127}
-for contact in "normal outline curve circles" "normal outline curve bspline" "normal colour rim_points 2"; do
+for contact in "normal outline curve circles resultant nodes" "normal outline curve bspline resultant nodes" "normal colour rim_points 2"; do
   for p in $sizes; do
     k=$(awk -v p="$p" 'BEGIN { printf "%d", (sqrt(9 + 12 * (p - 1)) - 3) / 6 + 0.5 }')
     for eighth in 0 1 2 3 4; do

@@ -150,9 +150,9 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     if (strcmp(arg[iarg], "resultant") == 0) {
       model->centred_resultant = one_of_two(
           "nodes", "centres",
-          "Fix sphgran/contact: resultant must be 'nodes' (each node's force along its own "
-          "line, the default) or 'centres' (each contact's resultant along the line of the "
-          "disks' centres of mass, through both), not {}");
+          "Fix sphgran/contact: resultant must be 'centres' (each contact's loads along the "
+          "line of the disks' centres of mass, through both, the default) or 'nodes' (each "
+          "node's force along its own line), not {}");
       resultant_given = true;
       iarg += 2;
       continue;
@@ -193,6 +193,7 @@ FixSPHGranContact::FixSPHGranContact(LAMMPS *lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (!curve_given) model->smoothing_curve = model->law == ContactModel::OUTLINE;
+  if (!resultant_given) model->centred_resultant = model->law == ContactModel::OUTLINE;
   if (curve_given && model->smoothing_curve && model->law != ContactModel::OUTLINE)
     error->all(FLERR,
                "Fix sphgran/contact: curve bspline shapes the outline law's curve; use it "
@@ -1242,8 +1243,10 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
           },
           RIM_SKIP * d_a, t, w);
       double total_x = 0.0, total_y = 0.0, where_x = 0.0, where_y = 0.0, weight = 0.0;
-      int on_a = -1, on_b = -1;    // resultant centres: this contact's two sides
-      Vec2 away_from_b = {0.0, 0.0};
+      // resultant centres: this contact's two sides, and its loads per particle
+      int on_a = -1, on_b = -1, chain_first = length, chain_last = -1;
+      Vec2 away_from_b = {0.0, 0.0}, load_a[4] = {};
+      Vec2 load_b[OUTLINE_MAX_CHAIN];
       for (int n = 0; n < nnodes; n++) {
         Node node;
         double slope;
@@ -1285,13 +1288,18 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
             away_from_b = {between[0] / distance, between[1] / distance};
             on_a = resultants->begin(pa.molecule, disk, away_from_b);
             on_b = resultants->begin(disk, pa.molecule, {-away_from_b.x, -away_from_b.y});
+            for (int k = 0; k < length; k++) load_b[k] = {0.0, 0.0};
           }
+          // summed per particle over the nodes (the centred load is linear in them)
           for (int m = 0; m < 4; m++) {
-            resultants->add(on_a, parents[m], offset_from_centre(parents[m], *centres),
-                            {node.a.beta[m] * fx, node.a.beta[m] * fy});
-            resultants->add(on_b, other[m], offset_from_centre(other[m], *centres),
-                            {-node.near.beta[m] * fx, -node.near.beta[m] * fy});
+            load_a[m].x += node.a.beta[m] * fx;
+            load_a[m].y += node.a.beta[m] * fy;
+            Vec2 &on_chain = load_b[node.near.first + m];
+            on_chain.x -= node.near.beta[m] * fx;
+            on_chain.y -= node.near.beta[m] * fy;
           }
+          chain_first = std::min(chain_first, node.near.first);
+          chain_last = std::max(chain_last, node.near.first + 3);
         } else {
           for (int m = 0; m < 4; m++) {
             rim_force[parents[m]][0] += node.a.beta[m] * fx;
@@ -1313,6 +1321,12 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
         where_x += push * 0.5 * (node.a.point.x + q.x);
         where_y += push * 0.5 * (node.a.point.y + q.y);
         weight += push;
+      }
+      if (on_a >= 0) {
+        for (int m = 0; m < 4; m++)
+          resultants->add(on_a, parents[m], offset_from_centre(parents[m], *centres), load_a[m]);
+        for (int k = chain_first; k <= chain_last; k++)
+          resultants->add(on_b, chain[k], offset_from_centre(chain[k], *centres), load_b[k]);
       }
       if (weight <= 0.0) continue;
       ncontacts += 1.0;

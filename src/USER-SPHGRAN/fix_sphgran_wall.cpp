@@ -402,6 +402,7 @@ void FixSPHGranWall::segment_pushes()
       if (nnodes == 0) continue;
       const Vec2 n_w = inward[k];
       int on_disk = -1;    // resultant centres: this segment's loads from wall k
+      Vec2 load[4] = {};
       const double touching_kernel = pair->kernel(itype, itype).value(d0);
       for (int n = 0; n < nnodes; n++) {
         const auto material = pair->surface_material(a, parents[2], t[n]);
@@ -426,11 +427,12 @@ void FixSPHGranWall::segment_pushes()
           push = w[n] * wall_push(material, k, height(sample.point), velocity);
         }
         if (push <= 0.0) continue;
-        if (centred) {
+        if (centred) {    // summed per particle over the nodes (the centred load is linear)
           if (on_disk < 0) on_disk = resultants->begin(atom->molecule[a], -1 - k, n_w);
-          for (int m = 0; m < 4; m++)
-            resultants->add(on_disk, parents[m], contact->offset_from_centre(parents[m], *centres),
-                            {sample.beta[m] * push * n_w.x, sample.beta[m] * push * n_w.y});
+          for (int m = 0; m < 4; m++) {
+            load[m].x += sample.beta[m] * push * n_w.x;
+            load[m].y += sample.beta[m] * push * n_w.y;
+          }
         } else {
           for (int m = 0; m < 4; m++) {
             rim_force[2 * parents[m]] += sample.beta[m] * push * n_w.x;
@@ -441,6 +443,10 @@ void FixSPHGranWall::segment_pushes()
         wall_moment[k] += push * (k < 2 ? sample.point.y : sample.point.x);
         pushes.push_back({a, k, push * n_w.x, push * n_w.y});
       }
+      if (on_disk >= 0)
+        for (int m = 0; m < 4; m++)
+          resultants->add(on_disk, parents[m], contact->offset_from_centre(parents[m], *centres),
+                          load[m]);
     }
   }
   if (centred)
