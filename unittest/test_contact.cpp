@@ -469,13 +469,15 @@ TEST(Contact, ColourLawRegistrationScan)
 // resultant centres on the registration scan: the force on a resting disk
 // is the outline law's component along the line of centres (the same
 // overlap, the same Eq. 36 penalty: exactly), with nothing across it and
-// no torque about either disk's centre of mass, at every registration.
+// no torque about either disk's centre of mass, at every registration;
+// never zero at 0.05 dp, within 10% of its mean at 0.15 dp, no couple.
 TEST(Contact, CentredResultantScan)
 {
-    for (int particles : {37, 61}) {
+    for (int particles : {37, 61, 127}) {
         const double dp          = ring_spacing(particles, RADIUS);
         const double rim_spacing = 60.0 / outer_ring(particles);
-        for (double overlap : {0.05, 0.15})
+        for (double overlap : {0.05, 0.15}) {
+            std::vector<double> normal_force;
             for (int k = 0; k < 12; k++) {
                 const double distance = 2.0 * RADIUS - overlap * dp, turn = rim_spacing * k / 12.0;
                 const RestingPair plain = resting_pair(
@@ -489,7 +491,24 @@ TEST(Contact, CentredResultantScan)
                 EXPECT_LT(std::fabs(centred.fy), 1e-12 * plain.fx) << where;
                 EXPECT_LT(std::fabs(centred.torque_a), 1e-12 * plain.fx * RADIUS) << where;
                 EXPECT_LT(std::fabs(centred.torque_b), 1e-12 * plain.fx * RADIUS) << where;
+                EXPECT_LT(std::fabs(centred.couple), 1e-12 * plain.fx * dp) << where;
+                normal_force.push_back(centred.fx);
             }
+            double mean = 0.0;
+            for (double f : normal_force)
+                mean += f / normal_force.size();
+            const auto range        = std::minmax_element(normal_force.begin(), normal_force.end());
+            const std::string where = std::to_string(particles) + " " + std::to_string(overlap);
+            EXPECT_GT(*range.first, 0.0) << where;
+            if (overlap > 0.1) {
+                EXPECT_GT(*range.first / mean, 0.9) << where;
+                EXPECT_LT(*range.second / mean, 1.1) << where;
+            }
+            ::testing::Test::RecordProperty("centred_Fn_min_over_mean_" +
+                                                std::to_string(particles) + "_" +
+                                                std::to_string((int)(overlap * 100)),
+                                            as_text(*range.first / mean));
+        }
     }
 }
 
