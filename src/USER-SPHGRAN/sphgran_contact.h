@@ -236,9 +236,10 @@ inline double outline_push(double traction, double contact_length, double node_w
 // normal): f'_k = (f_k . e) (1 - m (s_k - m) / var) e, with s_k = (x_k - c)
 // . t across e and m, var the mean and variance of s_k weighted by the
 // shares f_k . e. They sum to the old resultant's component along e, keep
-// each share's sign and its proportion to its neighbours' to first order
-// in m, and their first moment across e is zero: the line of action passes
-// through c. Two disks loaded so by +-R e along their line of centres
+// their proportions to first order in m (and each share's sign where
+// |m (s_k - m)| < var, a patch that straddles the line through c, as every
+// contact of round disks does), and their first moment across e is zero:
+// the line of action passes through c. Two disks loaded so by +-R e along their line of centres
 // exchange no couple and exert no torque on either; a disk's spin changes
 // only by its own SPH forces (none, with an angular-momentum-exact form).
 

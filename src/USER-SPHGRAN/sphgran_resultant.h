@@ -91,6 +91,7 @@ class CentredResultants {
   std::vector<Contact> merged;
   std::vector<PatchMoments> totals;
   std::vector<double> mine, all;
+  std::vector<int> counts, offsets;    // per rank, for the all-gather
 
   // every rank's (on, partner, moments), summed per contact, sorted by key
   std::vector<Contact> &sum_over_ranks(MPI_Comm world)
@@ -104,7 +105,8 @@ class CentredResultants {
     int nprocs;
     MPI_Comm_size(world, &nprocs);
     const int nmine = (int) mine.size();
-    std::vector<int> counts(nprocs), offsets(nprocs, 0);
+    counts.resize(nprocs);
+    offsets.resize(nprocs);
     MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
     int total = 0;
     for (int p = 0; p < nprocs; p++) {
