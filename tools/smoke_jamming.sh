@@ -121,11 +121,13 @@ grep -q "^fix  *contact all sphgran/contact normal outline rim_points 0 curve bs
   { echo "smoke_jamming: the deck's default is not the outline law with the B-spline curve" >&2; exit 1; }
 default_rows=$(grep -cv '^#' jamming.dat)
 [ "$default_rows" -gt 10 ] || { echo "smoke_jamming: only $default_rows rows with the default law" >&2; exit 1; }
-# the contact torques of three laws at the state the run stopped in
+# the contact torques of three laws at the state the run stopped in (the
+# nodes' own forces: the default, resultant centres, exerts none)
 stage_decks jamming in.torque
 state=$(ls restart.*.jamming)
-for law in "both:normal outline curve bspline" "one:normal outline curve bspline sides one" \
-  "circles:normal outline curve circles"; do
+for law in "both:normal outline curve bspline resultant nodes" \
+  "one:normal outline curve bspline sides one resultant nodes" \
+  "circles:normal outline curve circles resultant nodes"; do
   "$lmp" -in in.torque -var P 19 -var state "$state" -var law "${law#*:}" -var out "torque.${law%%:*}.dat" \
     -log none -screen none
 done
