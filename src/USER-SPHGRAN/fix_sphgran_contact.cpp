@@ -1285,7 +1285,10 @@ void FixSPHGranContact::outline_forces(double &ncontacts, double &couple, double
                                  (*centres)[3 * pa.molecule + 1] - (*centres)[3 * disk + 1], 0.0};
             domain->minimum_image(between);
             const double distance = std::sqrt(between[0] * between[0] + between[1] * between[1]);
-            away_from_b = {between[0] / distance, between[1] / distance};
+            // (disks created on top of each other, warned about, have no line of
+            // centres: their first node's line stands in for it)
+            away_from_b = distance > 0.0 ? Vec2{between[0] / distance, between[1] / distance}
+                                         : Vec2{outward.x, outward.y};
             on_a = resultants->begin(pa.molecule, disk, away_from_b);
             on_b = resultants->begin(disk, pa.molecule, {-away_from_b.x, -away_from_b.y});
             for (int k = 0; k < length; k++) load_b[k] = {0.0, 0.0};
