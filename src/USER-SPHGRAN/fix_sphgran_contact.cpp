@@ -1368,25 +1368,7 @@ const std::vector<double> &FixSPHGranContact::disk_mass_centres()
   // the contact and the walls ask in the same force evaluation
   if (gathered_mass_centres == evaluation) return mass_centres;
   gathered_mass_centres = evaluation;
-  const tagint ndisks = largest_disk_id();
-  std::vector<double> local(3 * (ndisks + 1), 0.0);
-  mass_centres.assign(3 * (ndisks + 1), 0.0);
-  double **x = atom->x;
-  for (int i = 0; i < atom->nlocal; i++) {
-    double unwrapped[3];
-    domain->unmap(x[i], atom->image[i], unwrapped);
-    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-    double *disk = &local[3 * atom->molecule[i]];
-    disk[0] += m * unwrapped[0];
-    disk[1] += m * unwrapped[1];
-    disk[2] += m;
-  }
-  MPI_Allreduce(local.data(), mass_centres.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
-  for (tagint d = 0; d <= ndisks; d++)
-    if (mass_centres[3 * d + 2] > 0.0) {
-      mass_centres[3 * d] /= mass_centres[3 * d + 2];
-      mass_centres[3 * d + 1] /= mass_centres[3 * d + 2];
-    }
+  gather_disk_means(true, mass_centres);
   return mass_centres;
 }
 
@@ -1679,26 +1661,33 @@ const std::vector<double> &FixSPHGranContact::disk_centres()
 {
   if (gathered_centres == evaluation) return disk_centre_cache;
   gathered_centres = evaluation;
+  gather_disk_means(false, disk_centre_cache);
+  return disk_centre_cache;
+}
+
+// per disk (index = molecule ID): the mean of its particles' unwrapped
+// positions, weighted by their masses (by_mass) or not, and the weights' sum
+void FixSPHGranContact::gather_disk_means(bool by_mass, std::vector<double> &means)
+{
   const tagint ndisks = largest_disk_id();
   std::vector<double> local(3 * (ndisks + 1), 0.0);
-  std::vector<double> &centres = disk_centre_cache;
-  centres.assign(3 * (ndisks + 1), 0.0);
+  means.assign(3 * (ndisks + 1), 0.0);
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; i++) {
     double unwrapped[3];
     domain->unmap(x[i], atom->image[i], unwrapped);
-    const tagint disk = atom->molecule[i];
-    local[3 * disk] += unwrapped[0];
-    local[3 * disk + 1] += unwrapped[1];
-    local[3 * disk + 2] += 1.0;
+    const double weight = !by_mass ? 1.0 : atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    double *disk = &local[3 * atom->molecule[i]];
+    disk[0] += weight * unwrapped[0];
+    disk[1] += weight * unwrapped[1];
+    disk[2] += weight;
   }
-  MPI_Allreduce(local.data(), centres.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(local.data(), means.data(), (int) local.size(), MPI_DOUBLE, MPI_SUM, world);
   for (tagint d = 0; d <= ndisks; d++)
-    if (centres[3 * d + 2] > 0.0) {
-      centres[3 * d] /= centres[3 * d + 2];
-      centres[3 * d + 1] /= centres[3 * d + 2];
+    if (means[3 * d + 2] > 0.0) {
+      means[3 * d] /= means[3 * d + 2];
+      means[3 * d + 1] /= means[3 * d + 2];
     }
-  return centres;
 }
 
 /* ----------------------------------------------------------------------

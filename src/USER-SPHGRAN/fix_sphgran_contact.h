@@ -191,6 +191,7 @@ class FixSPHGranContact : public Fix {
   SPHGRAN::CentredResultants *resultants = nullptr;
   std::vector<double> mass_centres;
   bigint gathered_mass_centres = -1;    // the evaluation mass_centres are of
+  void gather_disk_means(bool by_mass, std::vector<double> &means);
 
   void detect_boundary();
   void update_normals();
